@@ -42,18 +42,13 @@ from baselines.interference_model import (
     load_model,
 )
 from mrta_env.config import CONFIG_DIR
+from mrta_env.papers import work_capacity
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
 __all__ = ["GuerreroOliver", "work_capacity", "DEFAULT_MODEL_PATH"]
 
 DEFAULT_MODEL_PATH = CONFIG_DIR / "models" / "interference_default.yaml"
 _KINDS = ("none", "polynomial", "exponential")
-
-
-def work_capacity(load_capacity: float, speed: float, distance: float) -> float:
-    """Paper 1, eq. 2: weight a robot moves to the depot per tick, ``C V / (2 (C V + d))``."""
-    cv = load_capacity * speed
-    return cv / (2.0 * (cv + distance))
 
 
 @register("guerrero_oliver")

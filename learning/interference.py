@@ -79,6 +79,7 @@ from baselines.interference_model import (
     save_model,
 )
 from mrta_env.files import atomic_write, usual_mode
+from mrta_env.papers import work_capacity
 
 __all__ = [
     "COLUMNS",
@@ -130,12 +131,6 @@ COLUMNS = [
 
 
 # --------------------------------------------------------------------------- measurement
-
-
-def work_capacity(load_capacity: float, speed: float, distance: float) -> float:
-    """Paper 1, eq. 2: ``workCapacity_i = C_i V_i / (2 (C_i V_i + d))`` (weight per tick)."""
-    cv = load_capacity * speed
-    return cv / (2.0 * (cv + distance))
 
 
 def run_one(

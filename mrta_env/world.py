@@ -23,6 +23,7 @@ from scipy.spatial import cKDTree
 
 from mrta_env import kernel as kn
 from mrta_env.config import FixedSpawn, RingSpawn, ScenarioConfig
+from mrta_env.papers import work_capacity
 from mrta_env.records import RobotRecord, TaskRecord, episode_metrics
 
 __all__ = ["World"]
@@ -569,8 +570,7 @@ class World:
         d = float(np.mean([r.depot_distance for r in recs]))
         C = self.RI[:, kn.RCAP].astype(float)
         V = self.RF[:, kn.RSPEED]
-        # paper 1, eq. 2: workCapacity_i = C_i V_i / (2 (C_i V_i + d))
-        return float(np.sum(C * V / (2 * (C * V + d)))) * self.tick
+        return float(np.sum(work_capacity(C, V, d))) * self.tick  # paper 1, eq. 2
 
     def metrics(self) -> dict[str, float]:
         """Metrics of the episode so far (finished tasks only)."""
