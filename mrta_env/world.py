@@ -319,6 +319,17 @@ class World:
             d = np.hypot(self.TF[others, kn.TX] - p[0], self.TF[others, kn.TY] - p[1])
             if np.all(d > 4 * s):
                 return p
+        if isinstance(spawn, RingSpawn) and (np.any(p < lo) or np.any(p > hi)):
+            # the ring's arc inside the arena is short: draw on that arc directly
+            a = np.linspace(0.0, 2 * math.pi, 4096, endpoint=False)
+            pts = self.depot + spawn.distance * np.stack([np.cos(a), np.sin(a)], axis=1)
+            inside = np.flatnonzero(np.all((pts >= lo) & (pts <= hi), axis=1))
+            if len(inside) == 0:
+                raise ValueError(
+                    f"tasks.spawn.distance = {spawn.distance:g}: no point of the ring lies in "
+                    f"the arena [{s:g}, {self.width - s:g}] x [{s:g}, {self.height - s:g}]"
+                )
+            p = pts[inside[self.rng.integers(len(inside))]]
         return p  # crowded fixed/ring layouts may share a spot
 
     def _spawn(self, k: int, initial: bool = False) -> None:
