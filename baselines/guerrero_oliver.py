@@ -4,7 +4,9 @@ the physical-interference term in the group utility.
 Leaders and auction rounds are those of :mod:`baselines.coalition`. Here:
 
 * a robot bids its work capacity, paper 1 eq. 2: ``C_i V_i / (2 (C_i V_i + d))`` with ``d``
-  the object-depot distance;
+  the distance it drives between loading at the object and unloading at the depot (the
+  centre-to-centre distance less where it stops at each end: ``Snapshot.driven_distance``;
+  the paper's ``d`` is "the distance between object and delivery point" for point robots);
 * the leader adds the highest bids until the group can meet the deadline, eq. 1:
   ``DL_g = taskWorkLoad / groupCapacity <= DL`` (``taskWorkLoad`` = weight still at the
   object, "calculated by the leader"; no deadline: no such stop). ``DL`` is read two ways:
@@ -97,14 +99,18 @@ class GuerreroOliver(LeaderAuction):
         if interference == "exponential" and self.model.exponential is None:
             raise ValueError(f"model={model!r} has no exponential fit; use interference=polynomial")
 
-    # paper 1, eq. 2
+    def work_capacity(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
+        """Paper 1, eq. 2, charged on the distance the robot drives between loading and
+        unloading (:meth:`Snapshot.driven_distance`)."""
+        return work_capacity(robot.load_capacity, robot.speed, snap.driven_distance(robot, task))
+
     def bid(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
-        return work_capacity(robot.load_capacity, robot.speed, task.depot_distance)
+        return self.work_capacity(robot, task, snap)  # paper 1 §2: robots bid their work capacity
 
     def group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         """groupCapacity of ``members`` for ``task`` (paper 1, eq. 3 / eq. 7)."""
         d = task.depot_distance
-        total = sum(self.bid(snap.robots[m], task, snap) for m in members)
+        total = sum(self.work_capacity(snap.robots[m], task, snap) for m in members)
         n = len(members)
         if self.interference == "polynomial":
             return total - self.model.interference(n, d)  # eq. 3-4
@@ -128,7 +134,7 @@ class GuerreroOliver(LeaderAuction):
         n = len(members) + 1
         if self.interference == "polynomial":
             # paper 1, eq. 5 with eq. 4: workCapacity_N - (α (2N - 1) + β) > 0
-            marginal = self.bid(robot, task, snap) - self.model.marginal_interference(
+            marginal = self.work_capacity(robot, task, snap) - self.model.marginal_interference(
                 n, task.depot_distance
             )
         else:  # paper 1, eq. 5 with eq. 7: groupCapacity(N) - groupCapacity(N - 1) > 0

@@ -79,6 +79,7 @@ from baselines.interference_model import (
     save_model,
 )
 from mrta_env.files import atomic_write, usual_mode
+from mrta_env.geometry import driven_distance
 from mrta_env.papers import work_capacity
 
 __all__ = [
@@ -163,13 +164,18 @@ def run_one(
                 f"scenario {scenario!r}: the interference experiment needs tasks.count = 1, "
                 f"got {cfg.tasks.count}"
             )
+
+        def driven(radius: float) -> float:
+            w = cfg.world
+            return driven_distance(float(distance), w.depot.radius, cfg.tasks.size, radius, w.reach)
+
         env.reset(seed=int(seed))
         serve = {a: 1 for a in env.agents}  # action 1 = serve task slot 0, the one object
         while env.agents:
             env.step(serve)
         m = env.unwrapped.metrics()
         predicted = sum(
-            g.count * work_capacity(g.load_capacity, g.speed, float(distance)) for g in cfg.robots
+            g.count * work_capacity(g.load_capacity, g.speed, driven(g.radius)) for g in cfg.robots
         )
     finally:
         env.close()

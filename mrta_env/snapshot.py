@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mrta_env import kernel as kn
+from mrta_env.geometry import driven_distance
 
 __all__ = ["RobotView", "TaskView", "Snapshot", "take_snapshot"]
 
@@ -75,6 +76,8 @@ class Snapshot:
     arena: tuple[float, float]
     depot: tuple[float, float]
     depot_radius: float
+    reach: float
+    """How far (du) beyond touching a robot loads at an object or unloads at the depot."""
     known_tasks: bool
     sensor_range: float
     comm_range: float | None
@@ -90,6 +93,13 @@ class Snapshot:
     """``(n_robots,)`` comm-graph component labels."""
     links: np.ndarray
     """``(m, 2)`` robot index pairs within ``comm_range``."""
+
+    def driven_distance(self, robot: RobotView, task: TaskView) -> float:
+        """The distance ``robot`` drives between loading at ``task`` and unloading at the
+        depot (paper 1 eq. 2's ``d``; :func:`mrta_env.geometry.driven_distance`)."""
+        return driven_distance(
+            task.depot_distance, self.depot_radius, task.size, robot.radius, self.reach
+        )
 
     def same_component(self, a: int, b: int) -> bool:
         """Whether robots ``a`` and ``b`` can exchange messages (multi-hop)."""
@@ -164,6 +174,7 @@ def take_snapshot(world) -> Snapshot:  # world: mrta_env.world.World (kept untyp
         arena=(world.width, world.height),
         depot=(float(world.depot[0]), float(world.depot[1])),
         depot_radius=world.depot_radius,
+        reach=float(w.reach),
         known_tasks=w.known_tasks,
         sensor_range=w.sensor_range,
         comm_range=w.comm_range,

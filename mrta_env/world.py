@@ -23,6 +23,7 @@ from scipy.spatial import cKDTree
 
 from mrta_env import kernel as kn
 from mrta_env.config import FixedSpawn, RingSpawn, ScenarioConfig
+from mrta_env.geometry import driven_distance
 from mrta_env.papers import work_capacity
 from mrta_env.records import RobotRecord, TaskRecord, episode_metrics
 
@@ -579,9 +580,17 @@ class World:
         if self.visit or not recs:
             return math.nan
         d = float(np.mean([r.depot_distance for r in recs]))
-        C = self.RI[:, kn.RCAP].astype(float)
-        V = self.RF[:, kn.RSPEED]
-        return float(np.sum(work_capacity(C, V, d))) * self.tick  # paper 1, eq. 2
+        size, reach = self.cfg.tasks.size, self.cfg.world.reach
+        total = sum(
+            # paper 1, eq. 2 on the distance each robot drives between loading and unloading
+            work_capacity(
+                self.RI[i, kn.RCAP],
+                self.RF[i, kn.RSPEED],
+                driven_distance(d, self.depot_radius, size, self.RF[i, kn.RRAD], reach),
+            )
+            for i in range(self.n)
+        )
+        return float(total) * self.tick
 
     def metrics(self) -> dict[str, float]:
         """Metrics of the episode so far (finished tasks only)."""

@@ -9,18 +9,35 @@ from baselines.guerrero_oliver import GuerreroOliver, work_capacity
 from baselines.interference_model import PAPER_TABLE1
 from baselines.threshold_priority import group_energy, group_threshold, transfer_allowed
 
-# one object at distance 138 (D1) from the depot at (560, 200)
+# one object at distance 138 (D1) from the depot at (560, 200); the geometry is pinned so that
+# a robot drives d = 138 - (20 + 5 + 2) - (6 + 5 + 2) = 98 between loading and unloading
 D1_TASK = {
     "tasks.count": 1,
     "tasks.spawn": {"mode": "fixed", "positions": [[422.0, 200.0]]},
     "world.ticks": 3000,
+    "world.depot.radius": 20.0,
+    "world.reach": 2.0,
+    "tasks.size": 6.0,
+    "robots.0.radius": 5.0,
 }
+D1_DRIVEN = 98.0
 
 
 def test_work_capacity_eq2_by_hand():
     # C=2, V=3, d=138: 6 / (2 * (6 + 138)) = 0.0208333...
     assert work_capacity(2, 3, 138) == pytest.approx(6 / 288)
     assert work_capacity(5, 1, 100) == pytest.approx(5 / 210)
+
+
+def test_auction_charges_eq2_on_the_driven_distance():
+    env = mrta_env.parallel_env("deadline", **D1_TASK)
+    env.reset(seed=0)
+    snap = env.unwrapped.snapshot()
+    robot, task = snap.robots[0], snap.tasks[0]
+    assert task.depot_distance == pytest.approx(138.0)
+    assert snap.driven_distance(robot, task) == pytest.approx(D1_DRIVEN)
+    pol = GuerreroOliver()
+    assert pol.work_capacity(robot, task, snap) == pytest.approx(work_capacity(2, 3, D1_DRIVEN))
 
 
 def test_marginal_interference_uses_the_algebra_not_eq6_misprint():
@@ -53,13 +70,16 @@ def _formed_group(policy, overrides, seed=0):
 @pytest.mark.parametrize(
     "interference, deadline, size",
     [
-        # none: DL_g = 40 / (k * 6/288) = 1920 / k <= DL
-        ("none", 1200, 2),  # 960 <= 1200
-        ("none", 1000, 2),  # 960 <= 1000
-        ("none", 500, 4),  # 1920/3 = 640 > 500, 480 <= 500
-        # polynomial, Table 1 at D1: cap(2) = 2/48 - I(2) = 0.037582 -> DL_g = 1064
-        ("polynomial", 1200, 2),  # 1064 <= 1200
-        ("polynomial", 1000, 3),  # 1064 > 1000; cap(3) = 0.049118 -> 814 <= 1000
+        # eq. 2 on the driven distance: wc = 6 / (2 (6 + 98)) = 6/208
+        # none: DL_g = 40 / (k * 6/208) = 1386.7 / k <= DL
+        ("none", 1200, 2),  # 693 <= 1200
+        ("none", 1000, 2),  # 693 <= 1000
+        ("none", 500, 3),  # 693 > 500, 462 <= 500
+        # polynomial, Table 1 at D1: cap(1) = 6/208 - I(1) = 0.033341 -> DL_g = 1200
+        # cap(2) = 12/208 - I(2) = 0.053608 -> 746; cap(3) = 18/208 - I(3) = 0.073156 -> 547
+        ("polynomial", 1100, 2),  # 746 <= 1100
+        ("polynomial", 700, 3),  # 746 > 700, 547 <= 700 (none takes 2 here: 693 <= 700)
+        ("none", 700, 2),
     ],
 )
 def test_deadline_stop_rule_eq1(interference, deadline, size):
@@ -70,13 +90,13 @@ def test_deadline_stop_rule_eq1(interference, deadline, size):
 
 
 def test_leader_stops_adding_robots_that_lower_group_capacity():
-    # alpha = 10 per 1000 ticks: the 2nd robot's marginal utility 6/288 - 3*10/1000 < 0
+    # alpha = 10 per 1000 ticks: the 2nd robot's marginal utility 6/208 - 3*10/1000 < 0
     pol = GuerreroOliver(interference="polynomial", alpha=10.0, beta=0.0, gamma=0.0)
     _, groups, _ = _formed_group(pol, {**D1_TASK, "tasks.deadline": 500})
     assert len(groups[0].members) == 1
-    # and with no interference the same deadline recruits 4
+    # and with no interference the same deadline recruits 3
     _, groups, _ = _formed_group(GuerreroOliver(), {**D1_TASK, "tasks.deadline": 500})
-    assert len(groups[0].members) == 4
+    assert len(groups[0].members) == 3
 
 
 def test_leader_is_the_best_robot_and_members_are_the_best_bids():

@@ -100,8 +100,12 @@ def test_measure_tiny_grid_is_consistent_with_eq2_and_a_hand_run_episode():
     df = li.measure(ns=(1, 3), distances=(200,), seeds=(0,), ticks=3000, workers=1, progress=False)
     assert list(df.columns) == li.COLUMNS
     assert list(df["n"]) == [1, 3] and set(df["distance"]) == {200.0} and set(df["ticks"]) == {3000}
+    cfg = mrta_env.config.load_scenario("interference")
+    w, r = cfg.world, cfg.robots[0].radius
+    # eq. 2 on the distance driven between loading and unloading (the two stops taken off)
+    driven = 200 - (w.depot.radius + r + w.reach) - (cfg.tasks.size + r + w.reach)
     for _, row in df.iterrows():
-        by_hand = row["n"] * 6 / (2 * (6 + 200))
+        by_hand = row["n"] * 6 / (2 * (6 + driven))
         assert row["predicted"] == pytest.approx(by_hand, rel=1e-12)
         assert row["predicted_delivered"] == pytest.approx(by_hand * 3000, rel=1e-12)
         assert row["capacity"] == pytest.approx(row["delivered"] / 3000, rel=1e-12)
