@@ -282,8 +282,14 @@ def _means(df: pd.DataFrame) -> pd.DataFrame:
     if missing:
         raise ValueError(f"fit: the measurements lack the columns {missing}")
     g = df.groupby(["distance", "n"], as_index=False)[["capacity", "predicted"]].mean()
-    g["interference_1000"] = 1000.0 * (g["predicted"] - g["capacity"])
-    g["ratio"] = g["capacity"] / g["predicted"]
+    # framework stage 1, the individual utility: N x what one robot measured at this distance
+    # (eq. 2's prediction where N = 1 was not measured)
+    one = g[g["n"] == 1].set_index("distance")["capacity"]
+    single = g["distance"].map(one)
+    g["individual"] = np.where(single.notna(), g["n"] * single, g["predicted"])
+    # paper 1, eq. 3: I(N) = N x one robot - groupCapacity, per 1000 ticks
+    g["interference_1000"] = 1000.0 * (g["individual"] - g["capacity"])
+    g["ratio"] = g["capacity"] / g["individual"]
     return g.sort_values(["distance", "n"], ignore_index=True)
 
 
@@ -484,14 +490,14 @@ def fit(df: pd.DataFrame) -> InterferenceModel:
         for k in poly:
             poly[k].append(p[k])
         # relative error of the capacity implied by the polynomial (eq. 3)
-        cap_hat = gd["predicted"] - np.polyval([p["alpha"], p["beta"], p["gamma"]], gd["n"]) / 1000
+        cap_hat = gd["individual"] - np.polyval([p["alpha"], p["beta"], p["gamma"]], gd["n"]) / 1000
         p["max_rel_error_capacity"] = float(
             np.max(np.abs(cap_hat - gd["capacity"]) / gd["capacity"])
         )
         poly_stats.append({"distance": float(d), **p})
         if exp_ok:
             try:
-                e = fit_exponential(gd["n"], gd["capacity"], gd["predicted"])
+                e = fit_exponential(gd["n"], gd["capacity"], gd["individual"])
             except ValueError as exc:
                 exp_ok, exp_reason = False, str(exc)
             else:
@@ -573,7 +579,7 @@ def fit(df: pd.DataFrame) -> InterferenceModel:
 def _validate_distance_model(g: pd.DataFrame, dm: dict) -> dict[str, float]:
     """Errors of the capacity when α, β, γ come from the distance model (best forms)."""
     cap_hat = []
-    for d, n, s in zip(g["distance"], g["n"], g["predicted"], strict=True):
+    for d, n, s in zip(g["distance"], g["n"], g["individual"], strict=True):
         vals = []
         for key in ("alpha", "beta", "gamma"):
             e = dm["polynomial"][key]
@@ -582,7 +588,7 @@ def _validate_distance_model(g: pd.DataFrame, dm: dict) -> dict[str, float]:
         cap_hat.append(s - (vals[0] * n * n + vals[1] * n + vals[2]) / 1000)
     cap_hat = np.asarray(cap_hat)
     rel = np.abs(cap_hat - g["capacity"].to_numpy()) / g["capacity"].to_numpy()
-    i_res = 1000 * (g["predicted"].to_numpy() - cap_hat) - g["interference_1000"].to_numpy()
+    i_res = 1000 * (g["individual"].to_numpy() - cap_hat) - g["interference_1000"].to_numpy()
     return {
         "max_rel_error_capacity": float(rel.max()),
         "mean_rel_error_capacity": float(rel.mean()),
@@ -679,7 +685,7 @@ def write_figures(
     ax.set_xlabel("number of robots N")
     ax.set_ylabel("1000 · I(N)  (weight per 1000 ticks)")
     ax.set_title(
-        "Fig. 3 analogue: interference I(N) = Σ wc − measured (×), polynomial fit (eq. 4)",
+        "Fig. 3 analogue: interference I(N) = N × one robot − measured (×), polynomial fit (eq. 4)",
         fontsize=10.5,
     )
     ax.grid(alpha=0.3)
@@ -696,7 +702,7 @@ def write_figures(
                 [model.exponential.alpha[i], model.exponential.beta[i], model.exponential.gamma[i]]
             )
             nf = nfine[nfine >= 2]
-            s1 = float((gd["predicted"] / gd["n"]).iloc[0])  # one robot's eq. 2 capacity
+            s1 = float((gd["individual"] / gd["n"]).iloc[0])  # one robot's capacity
             ax.plot(nf, 1000 * _exp_model(coef, nf, s1 * nf), color=c, lw=1.4, label=f"d = {d:g}")
     err = model.source.get("fit", {}).get("exponential", {}).get("max_rel_error")
     ax.set_xlabel("number of robots N")

@@ -33,7 +33,8 @@ def synthetic(capacity_of) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-POLY = {150.0: (0.9, -3.0, 1.5), 250.0: (0.5, -1.0, -0.7), 350.0: (0.2, 0.4, -0.5)}
+# I(1) = α + β + γ = 0: one robot delivers exactly eq. 2, so N x one robot = Σ wc
+POLY = {150.0: (0.9, -3.0, 2.1), 250.0: (0.5, -1.0, 0.5), 350.0: (0.2, 0.4, -0.6)}
 
 
 def test_fit_recovers_a_known_quadratic_per_distance():
@@ -59,7 +60,7 @@ P_EXP = {150.0: (-0.02, 0.35, -4.0), 250.0: (-0.03, 0.5, -5.0), 350.0: (-0.01, 0
 def test_exponential_fit_recovers_a_known_p():
     def cap(n, d, pred):
         a, b, g = P_EXP[d]
-        return pred * (1 - np.exp(a * n * n + b * n + g))
+        return pred if n == 1 else pred * (1 - np.exp(a * n * n + b * n + g))
 
     model = li.fit(synthetic(cap))
     assert model.exponential is not None
@@ -69,6 +70,21 @@ def test_exponential_fit_recovers_a_known_p():
     assert model.source["fit"]["exponential"]["max_rel_error"] < 1e-8
     a, b, g = P_EXP[350.0]
     assert model.exponential_factor(4, 350.0) == pytest.approx(1 - np.exp(a * 16 + b * 4 + g))
+
+
+def test_interference_is_fitted_against_n_times_the_measured_single_robot():
+    # one robot beats eq. 2 by 10 %; groups lose 1000 I(N) = 0.3 N^2 + 0.5 N - 0.8 against
+    # N x that robot: the fit must find that polynomial, not one biased by the 10 %
+    a, b, g = 0.3, 0.5, -0.8
+
+    def cap(n, d, pred):
+        return 1.1 * pred - (a * n * n + b * n + g) / 1000.0
+
+    model = li.fit(synthetic(cap))
+    for i in range(len(DISTS)):
+        got = (model.polynomial.alpha[i], model.polynomial.beta[i], model.polynomial.gamma[i])
+        np.testing.assert_allclose(got, (a, b, g), atol=1e-8)
+    assert model.interference(1, 250.0) == pytest.approx(0.0, abs=1e-12)
 
 
 def test_exponential_fit_on_the_capacity_handles_robots_that_beat_eq2():
