@@ -208,7 +208,7 @@ def test_fit_interference_leaves_nothing_half_written_on_failure(tmp_path, monke
     if failure == "rename":  # the real writer writes its temporary file, the rename fails
         monkeypatch.setattr(os, "replace", boom)
     else:
-        monkeypatch.setattr(li, "save_model", boom)
+        monkeypatch.setattr(li.pipeline, "save_model", boom)
     with pytest.raises(OSError, match="disk full"):
         li.fit_interference(out, figures_dir=figs, table_path=table, progress=False, **TINY)
     monkeypatch.undo()

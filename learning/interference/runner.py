@@ -1,0 +1,190 @@
+"""Paper 1 §5.1 repeated in this world: N robots serving one object at distance d (the runner
+that ``mrta fit-interference`` and ``mrta calibrate-world`` share)."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterable
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from typing import Any
+
+import pandas as pd
+
+from mrta_env.geometry import driven_distance
+from mrta_env.papers import work_capacity
+
+DEFAULT_NS: tuple[int, ...] = tuple(range(1, 9))
+DEFAULT_DISTANCES: tuple[float, ...] = (138, 184, 247, 282, 329, 359, 399)
+DEFAULT_SEEDS: tuple[int, ...] = (0, 1, 2)
+DEFAULT_TICKS = 40000
+DEFAULT_OUT = "configs/models/interference_default.yaml"
+
+COLUMNS = [
+    "n",
+    "distance",
+    "seed",
+    "ticks",
+    "delivered",
+    "capacity",
+    "predicted",
+    "predicted_delivered",
+    "interference",
+    "interference_1000",
+    "ratio",
+    "tasks_finished",
+    "contacts",
+    "blocked_fraction",
+]
+
+
+# --------------------------------------------------------------------------- measurement
+
+
+def run_one(
+    n: int,
+    distance: float,
+    seed: int,
+    ticks: int,
+    scenario: str = "interference",
+    overrides: dict[str, Any] | None = None,
+) -> dict:
+    """One episode: ``n`` robots all serving the one object at ``distance``; one result row.
+
+    ``overrides`` are extra dotted scenario keys (e.g. ``{"world.collisions": False}``); the
+    grid keys ``robots.0.count``, ``tasks.spawn.distance`` and ``world.ticks`` are set from the
+    arguments. A module-level function of plain arguments, so it runs in any worker process
+    (nothing is shared; the episode is fixed by ``seed`` alone)."""
+    import mrta_env
+
+    keys = {
+        **(overrides or {}),
+        "robots.0.count": int(n),
+        "tasks.spawn.distance": float(distance),
+        "world.ticks": int(ticks),
+    }
+    env = mrta_env.parallel_env(scenario, **keys)
+    try:
+        cfg = env.unwrapped.config
+        if cfg.tasks.count != 1:
+            raise ValueError(
+                f"scenario {scenario!r}: the interference experiment needs tasks.count = 1, "
+                f"got {cfg.tasks.count}"
+            )
+
+        def driven(radius: float) -> float:
+            w = cfg.world
+            return driven_distance(float(distance), w.depot.radius, cfg.tasks.size, radius, w.reach)
+
+        env.reset(seed=int(seed))
+        serve = {a: 1 for a in env.agents}  # action 1 = serve task slot 0, the one object
+        while env.agents:
+            env.step(serve)
+        m = env.unwrapped.metrics()
+        predicted = sum(
+            g.count * work_capacity(g.load_capacity, g.speed, driven(g.radius)) for g in cfg.robots
+        )
+    finally:
+        env.close()
+    delivered = float(m["weight_delivered"])
+    capacity = delivered / ticks
+    return {
+        "n": int(n),
+        "distance": float(distance),
+        "seed": int(seed),
+        "ticks": int(ticks),
+        "delivered": delivered,
+        "capacity": capacity,
+        "predicted": predicted,
+        "predicted_delivered": predicted * ticks,
+        "interference": predicted - capacity,
+        "interference_1000": 1000.0 * (predicted - capacity),
+        "ratio": capacity / predicted,
+        "tasks_finished": float(m["tasks_finished"]),
+        "contacts": float(m["contacts"]),
+        "blocked_fraction": float(m["blocked_fraction"]),
+    }
+
+
+def check_grid(ns: Iterable[int], distances: Iterable[float], seeds: Iterable[int], ticks: int):
+    ns = sorted({int(n) for n in ns})
+    distances = sorted({float(d) for d in distances})
+    seeds = sorted({int(s) for s in seeds})
+    if not ns or ns[0] < 1:
+        raise ValueError(f"ns: expected robot counts >= 1, got {ns}")
+    if not distances or distances[0] <= 0:
+        raise ValueError(f"distances: expected positive distances, got {distances}")
+    if not seeds:
+        raise ValueError("seeds: expected at least one seed")
+    if int(ticks) < 1:
+        raise ValueError(f"ticks: expected >= 1, got {ticks}")
+    return ns, distances, seeds, int(ticks)
+
+
+def measure(
+    ns: Iterable[int] = DEFAULT_NS,
+    distances: Iterable[float] = DEFAULT_DISTANCES,
+    seeds: Iterable[int] = DEFAULT_SEEDS,
+    ticks: int = DEFAULT_TICKS,
+    workers: int = 2,
+    progress: bool = True,
+    scenario: str = "interference",
+    overrides: dict[str, Any] | None = None,
+) -> pd.DataFrame:
+    """Run paper 1's §5.1 experiment; one row per (n, distance, seed), columns :data:`COLUMNS`.
+
+    ``scenario`` (a preset or YAML file with ``tasks.count: 1``) and ``overrides`` (extra
+    dotted keys for every episode, e.g. ``{"world.collisions": False}`` for a diagnostic run
+    without contacts) are passed to :func:`run_one`.
+
+    ``workers`` processes (``spawn`` start method, so nothing of the parent — threads, numba
+    state, open figures — leaks in); ``workers <= 1`` runs in this process. Rows are sorted by
+    (n, distance, seed) whatever the completion order, so the frame is deterministic."""
+    ns, distances, seeds, ticks = check_grid(ns, distances, seeds, ticks)
+    jobs = [(n, d, s) for n in ns for d in distances for s in seeds]
+    # big groups first: the longest episodes do not end up alone at the tail of the pool
+    jobs.sort(key=lambda j: (-j[0], j[1], j[2]))
+    from tqdm import tqdm
+
+    rows: list[dict] = []
+    bar = tqdm(
+        total=len(jobs),
+        unit="episode",
+        desc="fit-interference",
+        disable=not progress,
+        file=sys.stderr,
+    )
+    try:
+        if workers <= 1:
+            for n, d, s in jobs:
+                rows.append(run_one(n, d, s, ticks, scenario, overrides))
+                bar.update()
+        else:
+            import multiprocessing
+
+            ctx = multiprocessing.get_context("spawn")
+            with ProcessPoolExecutor(max_workers=int(workers), mp_context=ctx) as pool:
+                futures = [
+                    pool.submit(run_one, n, d, s, ticks, scenario, overrides) for n, d, s in jobs
+                ]
+                try:
+                    for fut in as_completed(futures):
+                        rows.append(fut.result())
+                        bar.update()
+                except BaseException:
+                    for f in futures:
+                        f.cancel()
+                    raise
+    finally:
+        bar.close()
+    df = pd.DataFrame(rows, columns=COLUMNS)
+    return df.sort_values(["n", "distance", "seed"], ignore_index=True)
+
+
+#: Overrides of a diagnostic run without physical contact between robots (ghost robots: no
+#: rigid-body collisions, no avoid-robots schema). Its gap to eq. 2 is what the task structure
+#: alone costs (robots idle while the last load of an object travels home); the gap between
+#: this run and the normal one is the physical interference.
+NO_CONTACT_OVERRIDES: dict[str, Any] = {
+    "world.collisions": False,
+    "behaviour.avoid_robot_gain": 0.0,
+}
