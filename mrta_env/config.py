@@ -137,6 +137,12 @@ class RobotGroup(_Strict):
 
 class UniformSpawn(_Strict):
     mode: Literal["uniform"] = "uniform"
+    depot_distance: tuple[PosFloat, PosFloat] | None = Field(
+        None,
+        description="[low, high] (du, low <= high): only positions this far from the depot's "
+        "centre, or null (anywhere in the arena)",
+    )
+    """Keep objects inside a band of distances from the depot (e.g. paper 1 §5.1's 138..399)."""
 
 
 class RingSpawn(_Strict):
@@ -239,6 +245,22 @@ class ScenarioConfig(_Strict):
                             f"[{margin:g}, {h - margin:g}] (object half size {margin:g})",
                         )
                     )
+        elif isinstance(spawn, UniformSpawn) and spawn.depot_distance is not None:
+            low, high = spawn.depot_distance
+            far = max(
+                math.hypot(cx - dx, cy - dy)
+                for cx in (margin, w - margin)
+                for cy in (margin, h - margin)
+            )
+            if low > high or low > far:
+                errors.append(
+                    (
+                        "tasks.spawn.depot_distance",
+                        [low, high],
+                        f"needs low <= high and low <= {far:.1f} (the farthest point of the "
+                        "arena from the depot)",
+                    )
+                )
         elif isinstance(spawn, RingSpawn):
             far = max(
                 math.hypot(cx - dx, cy - dy)

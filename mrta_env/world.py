@@ -309,11 +309,12 @@ class World:
                     continue
             else:
                 p = self.rng.uniform(lo, hi)
+                dd = np.hypot(*(p - self.depot))
                 # transport objects keep clear of the depot (visit tasks have no use for it)
-                if (
-                    not self.visit
-                    and np.hypot(*(p - self.depot)) < self.depot_radius + 2 * s + clear
-                ):
+                if not self.visit and dd < self.depot_radius + 2 * s + clear:
+                    continue
+                band = spawn.depot_distance
+                if band is not None and not (band[0] <= dd <= band[1]):
                     continue
             if isinstance(spawn, FixedSpawn) or not others:
                 return p
