@@ -48,7 +48,8 @@ SEARCH_SPACE: dict[str, tuple[float, float]] = {
     "world.reach": (0.2, 3.0),
 }
 
-#: Points tried first: the world before calibration, and a small-depot, large-robot variant.
+#: Points tried first: the world before calibration, the best point of an earlier search and a
+#: small-depot, large-robot variant.
 STARTS: tuple[dict[str, float], ...] = (
     {
         "robots.0.radius": 5.0,
@@ -59,6 +60,16 @@ STARTS: tuple[dict[str, float], ...] = (
         "world.depot.radius": 20.0,
         "tasks.size": 6.0,
         "world.reach": 2.0,
+    },
+    {
+        "robots.0.radius": 6.24,
+        "behaviour.avoid_robot_gain": 2.76,
+        "behaviour.avoid_robot_range": 3.85,
+        "behaviour.avoid_static_gain": 0.27,
+        "behaviour.avoid_static_range": 10.33,
+        "world.depot.radius": 17.42,
+        "tasks.size": 3.26,
+        "world.reach": 0.56,
     },
     {
         "robots.0.radius": 10.0,

@@ -232,8 +232,10 @@ def tick(
                     TI[k, TFINISHED] = 1
                     ev |= EV_FINISH | _free_slot(RI, k)
                 elif TI[k, TREMAIN] > 0:
+                    # loading starts on the tick of arrival: C_i weight units take C_i ticks
                     RI[i, RSTATUS] = LOADING
-        elif st == LOADING:
+                    st = LOADING
+        if st == LOADING:
             # one tick per weight unit; a robot takes min(C_i, remaining) per trip
             if k >= 0 and TI[k, TREMAIN] > 0 and RI[i, RLOAD] < RI[i, RCAP]:
                 if RI[i, RLOAD] > 0 and RI[i, RLOADSLOT] != k:
@@ -256,8 +258,10 @@ def tick(
         elif st == TO_DEPOT:
             d = np.sqrt((x - dxp) ** 2 + (y - dyp) ** 2) - dr - r
             if d <= reach:
+                # unloading starts on the tick of arrival, as loading does
                 RI[i, RSTATUS] = UNLOADING
-        elif st == UNLOADING:
+                st = UNLOADING
+        if st == UNLOADING:
             if RI[i, RLOAD] > 0:
                 RI[i, RLOAD] -= 1
                 s = RI[i, RLOADSLOT]
