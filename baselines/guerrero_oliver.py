@@ -10,10 +10,11 @@ Leaders and auction rounds are those of :mod:`baselines.coalition`. Here:
 * the leader adds the highest bids until the group can meet the deadline, eq. 1:
   ``DL_g = taskWorkLoad / groupCapacity <= DL`` (``taskWorkLoad`` = weight still at the
   object, "calculated by the leader"; no deadline: no such stop). ``DL`` is read two ways:
-  ``deadline_mode="remaining"`` (default) = ticks left before the deadline, so the group "is
-  able to reach its deadline" also for a task that waited for free robots;
-  ``deadline_mode="full"`` = the deadline value itself, the paper's literal "DL is the
-  deadline of the task" (the two agree when a task is auctioned as it appears). A task
+  ``deadline_mode="full"`` (default) = the deadline value itself, the paper's literal "DL is
+  the deadline of the task"; ``deadline_mode="remaining"`` (this project's reading, not the
+  paper's) = ticks left before the deadline, so the group "is able to reach its deadline" also
+  for a task that waited for free robots (the two agree when a task is auctioned as it
+  appears). A task
   already past its deadline can never meet eq. 1 with ``remaining``: its leader keeps
   recruiting (up to the interference cap, if any), as the paper's robots "continue their
   execution until the object is fully transported";
@@ -64,7 +65,7 @@ class GuerreroOliver(LeaderAuction):
         alpha: float | None = None,
         beta: float | None = None,
         gamma: float | None = None,
-        deadline_mode: str = "remaining",
+        deadline_mode: str = "full",
     ):
         super().__init__()
         if deadline_mode not in ("remaining", "full"):
@@ -77,6 +78,22 @@ class GuerreroOliver(LeaderAuction):
         explicit = [alpha, beta, gamma]
         if any(v is not None for v in explicit) and not all(v is not None for v in explicit):
             raise ValueError("give all of alpha, beta, gamma or none of them")
+        given = [f"model={model!r}"] if model != "default" else []
+        given += [
+            f"{k}={v!r}"
+            for k, v in zip(("alpha", "beta", "gamma"), explicit, strict=True)
+            if v is not None
+        ]
+        if interference == "none" and given:
+            raise ValueError(
+                f"{', '.join(given)} has no effect with interference='none' (no interference "
+                "term); drop it or use interference=polynomial or exponential"
+            )
+        if alpha is not None and model != "default":
+            raise ValueError(
+                f"model={model!r} and alpha, beta, gamma both given: the explicit coefficients "
+                "would replace the model; give one of them"
+            )
         if interference == "none":
             self.model: InterferenceModel | None = None
         elif alpha is not None:

@@ -83,7 +83,8 @@ def _formed_group(policy, overrides, seed=0):
     ],
 )
 def test_deadline_stop_rule_eq1(interference, deadline, size):
-    pol = GuerreroOliver(interference=interference, model="paper")
+    model = {} if interference == "none" else {"model": "paper"}
+    pol = GuerreroOliver(interference=interference, **model)
     _, groups, _ = _formed_group(pol, {**D1_TASK, "tasks.deadline": deadline})
     assert len(groups) == 1
     assert len(groups[0].members) == size
@@ -292,6 +293,14 @@ def test_registry_errors_list_what_exists():
         baselines.make("threshold_priority", treshold=3)
     with pytest.raises(ValueError, match="no model file"):
         baselines.make("guerrero_oliver", interference="polynomial", model="/nonexistent.yaml")
+    # a parameter that would be silently ignored is refused
+    with pytest.raises(ValueError, match="model='/nonexistent.yaml' has no effect"):
+        baselines.make("guerrero_oliver", interference="none", model="/nonexistent.yaml")
+    with pytest.raises(ValueError, match="alpha=0.1, beta=0.0, gamma=0.0 has no effect"):
+        baselines.make("guerrero_oliver", alpha=0.1, beta=0.0, gamma=0.0)
+    with pytest.raises(ValueError, match="give one of them"):
+        baselines.make("guerrero_oliver", interference="polynomial", model="paper", alpha=0.1,
+                       beta=0.0, gamma=0.0)  # fmt: skip
     names = baselines.available()
     assert names["threshold_priority"]["overhead"] == 1.5
     assert {"guerrero_oliver", "threshold_priority", "greedy_nearest", "random"} <= set(names)
