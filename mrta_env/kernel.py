@@ -221,20 +221,23 @@ def tick(
             RI[i, RASSIGN] = -1
             RI[i, RNEEDS] = 1
             ev |= EV_FREE
-        elif st == TO_TASK and k >= 0:
-            if _edge_dist_box(x, y, r, TF[k, TX], TF[k, TY], TF[k, TSIZE]) <= reach:
-                if visit:
-                    # paper 3: a visit task is done when its robot reaches it
-                    TI[k, TREMAIN] = 0
-                    TI[k, TDELIV] = TI[k, TWEIGHT]
-                    if TI[k, TSERVED] < 0:
-                        TI[k, TSERVED] = now
-                    TI[k, TFINISHED] = 1
-                    ev |= EV_FINISH | _free_slot(RI, k)
-                elif TI[k, TREMAIN] > 0:
-                    # loading starts on the tick of arrival: C_i weight units take C_i ticks
-                    RI[i, RSTATUS] = LOADING
-                    st = LOADING
+        elif (
+            st == TO_TASK
+            and k >= 0
+            and _edge_dist_box(x, y, r, TF[k, TX], TF[k, TY], TF[k, TSIZE]) <= reach
+        ):
+            if visit:
+                # paper 3: a visit task is done when its robot reaches it
+                TI[k, TREMAIN] = 0
+                TI[k, TDELIV] = TI[k, TWEIGHT]
+                if TI[k, TSERVED] < 0:
+                    TI[k, TSERVED] = now
+                TI[k, TFINISHED] = 1
+                ev |= EV_FINISH | _free_slot(RI, k)
+            elif TI[k, TREMAIN] > 0:
+                # loading starts on the tick of arrival: C_i weight units take C_i ticks
+                RI[i, RSTATUS] = LOADING
+                st = LOADING
         if st == LOADING:
             # one tick per weight unit; a robot takes min(C_i, remaining) per trip
             if k >= 0 and TI[k, TREMAIN] > 0 and RI[i, RLOAD] < RI[i, RCAP]:
