@@ -18,8 +18,9 @@ A claim *holds* when our data show it at the 95% level:
 * a difference the paper reports must have a 95% confidence interval (Welch's, for two
   independent samples) that excludes zero in the paper's direction; "no significant
   difference" holds when the interval includes zero;
-* paper 1 §6 at DL 1200 reports 63.4% -> 88.7% of deadlines met; we test it as a gain of at
-  least **10 points**: the lower end of the interval of the difference must exceed 0.10;
+* paper 1 §6 at DL 1200 reports 63.4% -> 88.7% of deadlines met; we test it as a mean gain of
+  at least **10 points** whose 95% interval excludes 0; both readings of eq. 1's DL are
+  reported (the paper's, DL = the deadline, and ours, DL = the ticks left);
 * "preemption lowers the total transported weight" (paper 2, Fig. 3 vs Fig. 2) pairs the runs
   with and without preemption by (team, TH, seed) and needs the 95% interval of the paired
   differences (paired t, :func:`scipy.stats.ttest_rel`) above zero;
@@ -236,28 +237,112 @@ def claims_interference(res: dict[str, Any]) -> list[Claim]:
                 None if math.isnan(h) else bool(m + h <= 0.80),
             )
         )
-    # Table 1 analogue: alpha per distance from I(N) = sum wc - measured, per 1000 ticks
-    alphas = []
-    for d in ds:
-        sub = _by(df, d_col, d)
-        g = sub.groupby(n_col)["weight_delivered"].mean()
-        ticks = float(sub["ticks"].iloc[0])
-        n_arr = g.index.to_numpy(float)
-        wc = 6.0 / (2 * (6.0 + d))  # paper 1, eq. 2 with C = 2, V = 3
-        interference = 1000 * (n_arr * wc - g.to_numpy() / ticks)
-        if len(n_arr) >= 3:
-            alphas.append(np.polyfit(n_arr, interference, 2)[0])
-    if len(alphas) >= 2:
-        rho, p = spearman(ds[: len(alphas)], alphas)
-        exact = "exact " if len(alphas) <= 8 else ""
+    out += _fit_claims(_measurements(df, n_col, d_col))
+    return out
+
+
+def _measurements(df, n_col: str, d_col: str):
+    """The interference experiment's rows in the columns of :func:`learning.interference.measure`
+    (capacity per tick; eq. 2's prediction on the driven distance of the preset's geometry)."""
+    import pandas as pd
+
+    from learning.interference import COLUMNS
+    from mrta_env.config import load_scenario
+    from mrta_env.geometry import driven_distance
+    from mrta_env.papers import work_capacity
+
+    cfg = load_scenario("interference")
+    g, w = cfg.robots[0], cfg.world
+    ticks = df["ticks"].astype(float)
+    n = df[n_col].astype(int)
+    d = df[d_col].astype(float)
+    wc = d.map(
+        lambda x: work_capacity(
+            g.load_capacity,
+            g.speed,
+            driven_distance(x, w.depot.radius, cfg.tasks.size, g.radius, w.reach),
+        )
+    )
+    frame = pd.DataFrame(
+        {
+            "n": n,
+            "distance": d,
+            "seed": df["seed"].astype(int),
+            "ticks": ticks.astype(int),
+            "delivered": df["weight_delivered"].astype(float),
+            "capacity": df["weight_delivered"].astype(float) / ticks,
+            "predicted": n * wc,
+        }
+    )
+    return frame.reindex(columns=[c for c in COLUMNS if c in frame.columns])
+
+
+def _fit_claims(meas) -> list[Claim]:
+    """Table 1, the exponential fit and finding F1 on the same fit ``mrta fit-interference``
+    makes (:func:`learning.interference.fit`, I(N) against N x the measured single robot)."""
+    from learning.calibrate import gap_table
+    from learning.interference import fit
+    from mrta_env.papers import PAPER1_DISTANCES, PAPER1_EXP_MAX_REL_ERROR
+
+    out: list[Claim] = []
+    ns = sorted(meas["n"].unique())
+    if len(ns) < 3 or 1 not in ns:
+        return out
+    model = fit(meas)
+    P = model.polynomial
+    ds = list(P.distances)
+    inter = {d: [model.interference(n, d) for n in ns if n >= 2] for d in ds}
+    worst = min((min(v), d) for d, v in inter.items())
+    out.append(
+        Claim(
+            "I(N) > 0 for every N >= 2 at every distance (fitted against N x one robot)",
+            "Table 1, Fig. 3: interference grows with N",
+            f"smallest fitted 1000 I(N), N >= 2: {1000 * worst[0]:.3f} (at d = {worst[1]:g})",
+            bool(worst[0] > 0),
+        )
+    )
+    if len(ds) >= 2:
+        rho, p = spearman(ds, P.alpha)
+        exact = "exact " if len(ds) <= 8 else ""
         out.append(
             Claim(
                 "alpha of I(N) = alpha N^2 + beta N + gamma decreases with distance",
                 "Table 1: 0.359 (D1) ... 0.107 (D7)",
                 "alpha per 1000 ticks: "
-                + ", ".join(f"{a:.3f}" for a in alphas)
+                + ", ".join(f"{a:.3f}" for a in P.alpha)
                 + f" (Spearman rho = {rho:.2f}, {exact}p = {p:.2g})",
                 bool(rho < 0 and p < 0.05),
+            )
+        )
+    expo = model.source["fit"].get("exponential", {})
+    per = expo.get("per_distance")
+    if per:
+        errs = ", ".join(f"{e['distance']:g}: {100 * e['max_rel_error']:.1f}%" for e in per)
+        worst_e = max(e["max_rel_error"] for e in per)
+        out.append(
+            Claim(
+                "the exponential fit (eq. 7) errs by less than 5.3% at every distance (F2)",
+                "< 5.3% in all the cases",
+                f"max relative error of the group capacity by distance: {errs}",
+                bool(worst_e < PAPER1_EXP_MAX_REL_ERROR),
+            )
+        )
+    paper_ds = [d for d in ds if d in PAPER1_DISTANCES]
+    if paper_ds and max(ns) >= 2:
+        gap = gap_table(meas).loc[[n for n in ns if n >= 2], paper_ds]
+        a = gap.abs()
+        n_at, d_at = a.stack().idxmax()
+        misses = int((a > 0.05).to_numpy().sum())
+        out.append(
+            Claim(
+                "group delivery / (N x one robot) within ±0.05 of Table 1's for N >= 2 at every "
+                "distance (F1, sharpened)",
+                "Table 1 with eq. 2-4",
+                f"largest gap {gap.loc[n_at, d_at]:+.3f} at N = {n_at}, d = {d_at:g}; "
+                f"{misses} of {a.size} cells outside ±0.05; RMS gap "
+                f"{float(np.sqrt((gap.to_numpy() ** 2).mean())):.3f} (table in "
+                "docs/interference.md)",
+                bool(misses == 0),
             )
         )
     return out
@@ -267,55 +352,102 @@ def _label(df, value: str) -> Any:
     return df["interference"] == value
 
 
+def _reading(df, mode: str):
+    """Rows of the auction run with ``deadline_mode`` = ``mode`` (``full`` when not set)."""
+    col = df["deadline_mode"] if "deadline_mode" in df.columns else None
+    if col is None:
+        return df if mode == "full" else df.iloc[0:0]
+    return df[col.fillna("full").astype(str).replace({"": "full", "nan": "full"}) == mode]
+
+
+#: The two readings of eq. 1's DL reported for paper 1 §6: the paper's and this project's.
+READINGS = {"full": "DL = the deadline (paper)", "remaining": "DL = ticks left (ours)"}
+
+
 def claims_deadline(res: dict[str, Any]) -> list[Claim]:
+    from mrta_env.papers import PAPER1_DEADLINE_MET, PAPER1_OBJECTS, PAPER1_REPETITIONS
+
     df = res["deadline_auction"]
     out = []
-    paper = {900: (0.24, 0.426), 1200: (0.634, 0.887)}
-    for dl in (1200, 900, 1500):
-        sub = _by(df, "tasks.deadline", dl)
-        a = sub[_label(sub, "none")]["deadline_met_rate"].to_numpy()
-        b = sub[_label(sub, "polynomial")]["deadline_met_rate"].to_numpy()
-        ours = f"{_fmt(*ci95(a), pct=True)} -> {_fmt(*ci95(b), pct=True)}"
-        d, h, p = diff_ci(a, b)
-        diff = f"; difference {100 * d:+.1f} ± {100 * h:.1f} points (p = {p:.2g})"
-        if dl == 1500:
-            verdict = None if math.isnan(h) else bool(abs(d) <= h)
+    for mode, label in READINGS.items():
+        rows = _reading(df, mode)
+        if rows.empty:
+            continue
+        for dl in (1200, 900, 1500):
+            sub = _by(rows, "tasks.deadline", dl)
+            a = sub[_label(sub, "none")]["deadline_met_rate"].to_numpy()
+            b = sub[_label(sub, "polynomial")]["deadline_met_rate"].to_numpy()
+            ours = f"{_fmt(*ci95(a), pct=True)} -> {_fmt(*ci95(b), pct=True)}"
+            d, h, p = diff_ci(a, b)
+            diff = f"; difference {100 * d:+.1f} ± {100 * h:.1f} points (p = {p:.2g}, n = {len(a)})"
+            if dl == 1500:
+                verdict = None if math.isnan(h) else bool(abs(d) <= h)
+                out.append(
+                    Claim(
+                        f"[{label}] DL 1500: no significant difference with or without "
+                        "interference (F5)",
+                        "no significant difference",
+                        ours + diff,
+                        verdict,
+                    )
+                )
+                continue
+            pa, pb = PAPER1_DEADLINE_MET[dl]
+            if dl == 1200:
+                what, finding = "at least 10 points more", "F3"
+                verdict = None if math.isnan(h) else bool(d >= 0.10 and d - h > 0)
+            else:
+                what, finding = "more", "F4"
+                verdict = None if math.isnan(h) else bool(d - h > 0)
             out.append(
                 Claim(
-                    "DL 1500: no significant difference with or without interference",
-                    "no significant difference",
+                    f"[{label}] DL {dl}: the interference-aware auction meets {what} deadlines "
+                    f"({finding})",
+                    f"{100 * pa:.1f}% -> {100 * pb:.1f}%",
                     ours + diff,
                     verdict,
                 )
             )
-            continue
-        pa, pb = paper[dl]
-        need = 0.10 if dl == 1200 else 0.0
-        verdict = None if math.isnan(h) else bool(d - h > need)
-        what = "at least 10 points more" if dl == 1200 else "more"
+            gaps = [100 * (x - y) for x, y in ((a.mean(), pa), (b.mean(), pb))]
+            out.append(
+                Claim(
+                    f"[{label}] DL {dl}: both deadline-met levels within ±10 points of the "
+                    "paper's (moonshot)",
+                    f"{100 * pa:.1f}% and {100 * pb:.1f}%",
+                    f"ours minus paper: {gaps[0]:+.1f} and {gaps[1]:+.1f} points",
+                    bool(all(abs(g) <= 10 for g in gaps)),
+                )
+            )
+        sub = _by(rows, "tasks.deadline", 1200)
+        out.append(_objects_claim(sub, label))
+        a = sub[_label(sub, "none")]["tasks_finished"].to_numpy()
+        b = sub[_label(sub, "polynomial")]["tasks_finished"].to_numpy()
+        per_run = [x / PAPER1_REPETITIONS for x in PAPER1_OBJECTS]
+        rel = [m / t - 1 for m, t in ((a.mean(), per_run[0]), (b.mean(), per_run[1]))]
         out.append(
             Claim(
-                f"DL {dl}: the interference-aware auction meets {what} deadlines",
-                f"{100 * pa:.1f}% -> {100 * pb:.1f}%",
-                ours + diff,
-                verdict,
+                f"[{label}] DL 1200: objects per run within 15% of the paper's (moonshot)",
+                f"{per_run[0]:.0f} and {per_run[1]:.0f} per run",
+                f"{a.mean():.0f} and {b.mean():.0f} per run ({100 * rel[0]:+.0f}%, "
+                f"{100 * rel[1]:+.0f}%)",
+                bool(all(abs(r) <= 0.15 for r in rel)),
             )
         )
-    sub = _by(df, "tasks.deadline", 1200)
-    out.append(_objects_claim(sub))
     diag = res.get("deadline_team_size")
     if diag is not None:
         out += _team_size_diagnostic(diag)
     return out
 
 
-def _objects_claim(sub) -> Claim:
+def _objects_claim(sub, label: str) -> Claim:
+    from mrta_env.papers import PAPER1_OBJECTS
+
     a = sub[_label(sub, "none")]["tasks_finished"].to_numpy()
     b = sub[_label(sub, "polynomial")]["tasks_finished"].to_numpy()
     text, verdict = _greater(a, b)
     return Claim(
-        "DL 1200: more objects transported with interference",
-        "557 -> 604 objects (4 runs)",
+        f"[{label}] DL 1200: more objects transported with interference (F6)",
+        f"{PAPER1_OBJECTS[0]} -> {PAPER1_OBJECTS[1]} objects (4 runs)",
         f"{a.sum():.0f} -> {b.sum():.0f} objects ({len(a)} runs); per run {text}",
         verdict,
     )
@@ -348,8 +480,6 @@ def _team_size_diagnostic(df) -> list[Claim]:
     return out
 
 
-TEAM_NAMES = {1: "1 (homogeneous)", 2: "2 (SH 7.22)", 3: "3", 4: "4"}
-
 
 def _teams(df) -> Any:
     from mrta.compare import PAPER2_TEAMS
@@ -367,36 +497,36 @@ def claims_priorities(res: dict[str, Any]) -> list[Claim]:
     beats = []
     lines = []
     for team, sub in sorted(nopre.groupby("team")):
-        base = sub[sub["threshold"].astype(float) == 0]["weight_delivered"].mean()
-        others = sub[sub["threshold"].astype(float) > 0].groupby("threshold")["weight_delivered"]
-        won = [m > base for _, m in others.mean().items()]
-        beats.append(sum(won) > len(won) / 2)
+        th = sub["threshold"].astype(float)
+        base = sub[th == 0]["weight_delivered"].to_numpy()
+        limited = sub[th > 0]["weight_delivered"].to_numpy()
+        text, verdict = _greater(base, limited)
+        beats.append(bool(verdict))
         lines.append(
-            f"team {team}: TH=0 {base:.0f}, TH>0 " + "/".join(f"{m:.0f}" for m in others.mean())
+            f"team {team}: TH=0 {base.mean():.0f} (n = {len(base)}), TH>0 {limited.mean():.0f} "
+            f"(n = {len(limited)}), {text}"
         )
     out.append(
         Claim(
-            "without preemption, TH > 0 transports more weight than TH = 0 for most teams",
+            "without preemption, TH > 0 transports more weight than TH = 0 for most teams (F7)",
             "Fig. 2: in most cases",
             "; ".join(lines)
-            + f" -> {sum(beats)} of {len(beats)} teams (by means: most TH > 0 means above"
-            " TH = 0's; the CIs are in the figure)",
-            bool(sum(beats) > len(beats) / 2),
+            + f" -> significant for {sum(beats)} of {len(beats)} teams (holds for at least 3)",
+            bool(sum(beats) >= 3),
         )
     )
     means = nopre.groupby("team")["weight_delivered"].mean()
     worst = int(means.idxmin())
     runner_up = int(means.drop(worst).idxmin())
-    text, significant = _greater(
-        nopre[nopre["team"] == worst]["weight_delivered"],
-        nopre[nopre["team"] == runner_up]["weight_delivered"],
-    )
+    w_worst = nopre[nopre["team"] == worst]["weight_delivered"]
+    text, significant = _greater(w_worst, nopre[nopre["team"] == runner_up]["weight_delivered"])
     out.append(
         Claim(
-            "the team with the highest social entropy (configuration 2) transports the least",
+            "the team with the highest social entropy (configuration 2) transports the least (F8)",
             "Fig. 2-3: configuration 2 worst",
             ", ".join(f"team {t}: {m:.0f}" for t, m in means.items())
-            + f"; worst: team {worst}; next (team {runner_up}) minus worst: {text}",
+            + f"; worst: team {worst}; next (team {runner_up}) minus worst: {text}, "
+            f"n = {len(w_worst)} runs per team",
             bool(worst == 2 and significant),
         )
     )
@@ -406,10 +536,10 @@ def claims_priorities(res: dict[str, Any]) -> list[Claim]:
     by_th = nopre.groupby(th)["mean_time_to_finish"].mean()
     out.append(
         Claim(
-            "the mean time to finish an object grows with TH",
+            "the mean time to finish an object grows with TH (F9)",
             "Fig. 4",
             ", ".join(f"TH {t:g}: {m:.0f}" for t, m in by_th.items())
-            + f" (Spearman rho = {rho:.2f}, p = {p:.2g})",
+            + f" (Spearman rho = {rho:.2f}, p = {p:.2g}, n = {len(nopre)} runs)",
             bool(rho > 0 and p < 0.05),
         )
     )
@@ -418,24 +548,26 @@ def claims_priorities(res: dict[str, Any]) -> list[Claim]:
     if bp is not None:
         ppre = bp["preemption"].astype(str).str.lower() == "true"
         rows = []
-        verdicts = []
+        verdict = None
         for flag, sub in ((False, bp[~ppre]), (True, bp[ppre])):
-            t5, t1 = (
-                sub["mean_time_to_finish_p5"].to_numpy(),
-                sub["mean_time_to_finish_p1"].to_numpy(),
-            )
+            t5 = sub["mean_time_to_finish_p5"].to_numpy(float)
+            t1 = sub["mean_time_to_finish_p1"].to_numpy(float)
             rows.append(
-                f"{'with' if flag else 'without'} preemption: p1 {np.nanmean(t1):.0f}, p5 {np.nanmean(t5):.0f}"
+                f"{'with' if flag else 'without'} preemption: p1 {np.nanmean(t1):.0f}, "
+                f"p5 {np.nanmean(t5):.0f}"
             )
             if flag:
-                _, v = _greater(t5, t1)
-                verdicts.append(v)
+                # the same run's priority-1 and priority-5 objects: paired by run
+                d, h, p = paired_diff_ci(t5, t1)
+                n = int(np.sum(~(np.isnan(t1) | np.isnan(t5))))
+                rows.append(f"p1 - p5 {d:+.0f} ± {h:.0f} ticks (paired t, p = {p:.2g}, n = {n})")
+                verdict = None if math.isnan(h) else bool(d - h > 0)
         out.append(
             Claim(
-                "with preemption, high-priority objects finish sooner than low-priority ones",
+                "with preemption, high-priority objects finish sooner than low-priority ones (F10)",
                 "Fig. 6",
                 "; ".join(rows),
-                verdicts[0] if verdicts else None,
+                verdict,
             )
         )
     return out

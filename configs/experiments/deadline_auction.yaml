@@ -9,6 +9,11 @@ scenario: deadline
 grid:
   tasks.deadline: [900, 1200, 1500]
 policies:
-  - {name: guerrero_oliver, interference: none}
-  - {name: guerrero_oliver, interference: polynomial}
-seeds: [0, 1, 2, 3]
+  # the paper's reading of eq. 1: DL is the task's deadline
+  - {name: guerrero_oliver, interference: none, deadline_mode: full}
+  - {name: guerrero_oliver, interference: polynomial, deadline_mode: full}
+  # this project's reading: DL is the time left before the deadline
+  - {name: guerrero_oliver, interference: none, deadline_mode: remaining}
+  - {name: guerrero_oliver, interference: polynomial, deadline_mode: remaining}
+# 16 repetitions (the paper ran 4) on seeds no test uses, so that a 10-point gain is resolved
+seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115]

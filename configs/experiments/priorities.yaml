@@ -26,4 +26,5 @@ policies:
   - {name: threshold_priority, threshold: 4, preemption: true}
   - {name: threshold_priority, threshold: 6, preemption: true}
   - {name: threshold_priority, threshold: 8, preemption: true}
-seeds: [0, 1, 2]
+# 8 runs per cell: enough for each claim's test (the verdicts state their n)
+seeds: [0, 1, 2, 3, 4, 5, 6, 7]

@@ -15,7 +15,10 @@ robots:
 tasks:
   kind: transport
   count: 1
-  weight: 40
+  # §5.1 gives no weight: the paper puts the whole gap to eq. 2 down to interference ("can
+  # only be due to the interference"), so the object is never used up in 40000 ticks (no
+  # robot waits for a respawn)
+  weight: 100000
   deadline: null
   priority: 1
   spawn: {mode: ring, distance: 138}

@@ -8,7 +8,7 @@ world:
   ticks: 35000
   substeps: 4
   collisions: true
-  depot: {position: [560, 200], radius: 20}
+  depot: {position: [300, 200], radius: 20}   # paper 2, Fig. 1: the delivery point in the middle
   known_tasks: false
   sensor_range: 60
 robots:
