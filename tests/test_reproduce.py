@@ -18,14 +18,16 @@ def test_diff_ci_matches_welch():
     assert (abs(d) <= h) == (p >= 0.05)
 
 
-def _deadline_df(gain_1200: float, gain_900: float, rng) -> pd.DataFrame:
+def _deadline_df(gain_1200: float, gain_900: float, rng, modes=(None,)) -> pd.DataFrame:
     rows = []
-    for dl, base, gain in ((900, 0.25, gain_900), (1200, 0.6, gain_1200), (1500, 0.85, 0.0)):
-        for interference in ("none", "polynomial"):
-            for seed in range(6):
-                rate = base + (gain if interference == "polynomial" else 0) + rng.normal(0, 0.01)
-                rows.append(
-                    {
+    for mode in modes:
+        for dl, base, gain in ((900, 0.25, gain_900), (1200, 0.6, gain_1200), (1500, 0.85, 0.0)):
+            for interference in ("none", "polynomial"):
+                for seed in range(6):
+                    rate = (
+                        base + (gain if interference == "polynomial" else 0) + rng.normal(0, 0.01)
+                    )
+                    row = {
                         "tasks.deadline": dl,
                         "interference": interference,
                         "seed": seed,
@@ -34,23 +36,42 @@ def _deadline_df(gain_1200: float, gain_900: float, rng) -> pd.DataFrame:
                         + (5 if interference == "polynomial" else 0)
                         + seed % 2,
                     }
-                )
+                    if mode is not None:
+                        row["deadline_mode"] = mode
+                    rows.append(row)
     return pd.DataFrame(rows)
+
+
+def _finding(claims, tag: str, reading: str = "paper"):
+    return next(c for c in claims if f"({tag})" in c.claim and reading in c.claim)
 
 
 def test_deadline_claims_hold_on_data_that_show_them():
     claims = rp.claims_deadline(
         {"deadline_auction": _deadline_df(0.25, 0.18, np.random.default_rng(1))}
     )
-    assert [c.holds for c in claims] == [True, True, True, True]
+    assert [_finding(claims, f).holds for f in ("F3", "F4", "F5", "F6")] == [True] * 4
+    # 0.6 -> 0.85 at DL 1200 against the paper's 63.4 -> 88.7: within 10 points
+    assert _finding(claims, "moonshot").holds is True
+    # 80 objects per run against the paper's 139: far outside 15%
+    objects = next(c for c in claims if "objects per run" in c.claim)
+    assert objects.holds is False and "-42%" in objects.ours
 
 
 def test_deadline_claims_fail_on_data_that_do_not():
     claims = rp.claims_deadline(
         {"deadline_auction": _deadline_df(0.03, -0.05, np.random.default_rng(2))}
     )
-    assert claims[0].holds is False  # +3 points is not >= 10
-    assert claims[1].holds is False  # fewer at 900
+    assert _finding(claims, "F3").holds is False  # +3 points is not >= 10
+    assert _finding(claims, "F4").holds is False  # fewer at 900
+
+
+def test_deadline_claims_report_both_readings_of_eq1():
+    df = _deadline_df(0.25, 0.18, np.random.default_rng(3), modes=("full", "remaining"))
+    claims = rp.claims_deadline({"deadline_auction": df})
+    for reading in ("paper", "ours"):
+        assert _finding(claims, "F3", reading).holds is True
+        assert "n = 6" in _finding(claims, "F3", reading).ours
 
 
 def test_dynamic_claims():
@@ -86,7 +107,8 @@ def test_reproduce_deadline_end_to_end(tmp_path, monkeypatch):
     report = rp.reproduce("deadline", tmp_path, quick=True, progress=False)
     text = report.read_text()
     assert "63.4% -> 88.7%" in text and "557 -> 604" in text
-    assert text.count("| DL ") == 4
+    # both readings of eq. 1, each with F3-F6 and the moonshot levels
+    assert text.count("(paper)] DL ") == 7 and text.count("(ours)] DL ") == 7
     assert (tmp_path / "quick" / "deadline_auction" / "results.csv").exists()
     assert "![lateness](quick/deadline_auction/figures/lateness.png)" in text
     # a second call reuses the episodes already run
@@ -153,9 +175,16 @@ def _lossy(n: float, d: float, seed: int) -> float:
 
 def test_interference_claims_hold_on_data_that_show_them():
     claims = rp.claims_interference({"interference": _interference_df(_lossy)})
-    assert [c.holds for c in claims] == [True, True, True, False]
+    by = {c.claim.split(" (")[0].split(":")[0]: c for c in claims}
+    assert [c.holds for c in claims[:3]] == [True, True, True]
+    assert by["I(N) > 0 for every N >= 2 at every distance"].holds is True
     # alpha falls with distance, but 3 distances cannot make p < 0.05 (exact p = 1/3)
-    assert "rho = -1.00, exact p = 0.33" in claims[3].ours
+    alpha = next(c for c in claims if c.claim.startswith("alpha"))
+    assert alpha.holds is False and "rho = -1.00, exact p = 0.33" in alpha.ours
+    # the synthetic loss is far smaller than Table 1's at D1: F1 against Table 1 fails and says
+    # where (N = 4 at 138: 1 - 3/7 x 0.35 = 0.850 against Table 1's 0.592)
+    f1 = next(c for c in claims if "F1, sharpened" in c.claim)
+    assert f1.holds is False and "largest gap +0.258 at N = 4, d = 138" in f1.ours
 
 
 def test_not_linear_needs_every_upper_bound_below_one():
