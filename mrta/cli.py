@@ -293,6 +293,55 @@ def fit_interference_cmd(
     out_console.print(f"wrote {out}: {model.description}", highlight=False)
 
 
+@app.command("calibrate-world")
+def calibrate_world_cmd(
+    out: Annotated[
+        Path, typer.Option(help="Write the best parameters and their gap to Table 1 here (YAML).")
+    ] = Path("calibration.yaml"),
+    trials: Annotated[
+        int, typer.Option(help="Trials in the study (stored ones count).", min=1)
+    ] = 40,
+    seeds: Annotated[str, typer.Option(help="Episode seeds of each trial, e.g. 0 or 0-2.")] = "0",
+    ticks: Annotated[int, typer.Option(help="Episode length of each trial.", min=1000)] = 16000,
+    workers: Annotated[int, typer.Option(help="Worker processes.", min=1)] = 2,
+    storage: Annotated[
+        str | None, typer.Option(help="Optuna storage URL (e.g. sqlite:///calibrate.db) to resume.")
+    ] = None,
+    study_name: Annotated[str, typer.Option(help="Study name in the storage.")] = "calibrate-world",
+) -> None:
+    """Search the world's open parameters (robot radius, avoidance gains and ranges, depot and
+    object size, reach; C = 2 and V = 3 stay the paper's) so that paper 1 §5.1's group delivery
+    matches Table 1 (see learning/calibrate.py)."""
+    from learning.calibrate import calibrate_world
+    from learning.interference import parse_int_list
+    from mrta_env.files import atomic_write_text
+
+    if out.is_dir() or not out.parent.is_dir():
+        _fail(f"--out {out}: must be a file in an existing folder")
+    try:
+        result = calibrate_world(
+            trials=trials, seeds=parse_int_list(seeds), ticks=ticks, workers=workers,
+            storage=storage, study_name=study_name,
+        )  # fmt: skip
+    except (UsageFailure, ValueError) as exc:
+        _fail(str(exc))
+    gap = result.gap
+    doc = {
+        **result.as_dict(),
+        "ticks": ticks,
+        "seeds": parse_int_list(seeds),
+        "gap_to_table1": {
+            f"N={int(n)}": {f"{d:g}": round(float(gap.loc[n, d]), 4) for d in gap.columns}
+            for n in gap.index
+        },
+    }
+    atomic_write_text(out, yaml.safe_dump(doc, sort_keys=False))
+    out_console.print(
+        f"wrote {out}: RMS gap to Table 1 {result.rms_gap:.4f} after {result.trials} trials",
+        highlight=False,
+    )
+
+
 @app.command()
 def bench(
     as_json: Annotated[bool, typer.Option("--json", help="Print the figures as JSON.")] = False,

@@ -1,0 +1,80 @@
+"""Paper 1 fidelity: eq. 2 predicts one robot, the world is calibrated to Table 1 through the
+same §5.1 runner ``mrta fit-interference`` uses, and the shipped model keeps the paper's
+findings (I(N) > 0, the exponential fit's bound)."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from baselines.guerrero_oliver import DEFAULT_MODEL_PATH
+from baselines.interference_model import load_model
+from learning import calibrate
+from learning.interference import measure, runner
+from mrta_env.papers import PAPER1_DISTANCES, PAPER1_EXP_MAX_REL_ERROR, table1_group_ratio
+
+
+def test_one_robot_delivers_within_5_percent_of_eq2_at_every_paper_distance():
+    df = measure(ns=(1,), distances=PAPER1_DISTANCES, seeds=(0,), ticks=12000, workers=2,
+                 progress=False)  # fmt: skip
+    ratio = df["capacity"] / df["predicted"]  # predicted: eq. 2 on the driven distance
+    assert len(ratio) == 7
+    assert np.all(np.abs(ratio - 1) < 0.05), ratio.round(3).tolist()
+
+
+def test_table1_ratio_worked_by_hand():
+    # D1, N = 2: wc = 6/288; I(1) = 0.3589 + 7.5029 - 12.3571 = -4.4953, I(2) = 4.0843 (per 1000)
+    wc = 6 / 288
+    expected = (2 * wc - 4.0843e-3) / (2 * (wc + 4.4953e-3))
+    assert table1_group_ratio(2, 138) == pytest.approx(expected, rel=1e-9)
+    assert table1_group_ratio(1, 399) == pytest.approx(1.0)
+
+
+def test_calibration_objective_runs_on_the_fit_runner(monkeypatch):
+    """The objective of `mrta calibrate-world` is computed from learning.interference.measure,
+    whose episodes are learning.interference.runner.run_one (no second copy)."""
+    calls = []
+
+    def fake_run_one(n, distance, seed, ticks, scenario="interference", overrides=None):
+        calls.append(dict(overrides))
+        # a world that matches Table 1 exactly
+        one = 0.02
+        cap = one * n * table1_group_ratio(n, distance)
+        return {"n": n, "distance": distance, "seed": seed, "ticks": ticks,
+                "delivered": cap * ticks, "capacity": cap, "predicted": one * n}  # fmt: skip
+
+    monkeypatch.setattr(runner, "run_one", fake_run_one)
+    result = calibrate.calibrate_world(trials=1, ticks=1000, workers=1, progress=False)
+    assert result.rms_gap == pytest.approx(0.0, abs=1e-12)
+    # every episode got the trial's candidate parameters as dotted overrides
+    assert calls and all(set(c) == set(calibrate.SEARCH_SPACE) for c in calls)
+    assert {round(c["robots.0.radius"], 6) for c in calls} == {
+        calibrate.STARTS[0]["robots.0.radius"]
+    }
+
+
+def test_objective_is_the_rms_gap_to_table1():
+    rows = []
+    for d in PAPER1_DISTANCES:
+        for n in range(1, 9):
+            cap = 0.02 * n * (table1_group_ratio(n, d) + (0.1 if n == 2 else 0.0))
+            rows.append({"n": n, "distance": d, "seed": 0, "capacity": cap})
+    df = pd.DataFrame(rows)
+    # one cell of 49 (N = 2..8 x 7 distances) per distance is 0.1 off: RMS = 0.1 / sqrt(7)
+    assert calibrate.objective(df) == pytest.approx(0.1 / np.sqrt(7), rel=1e-9)
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return load_model(DEFAULT_MODEL_PATH)
+
+
+def test_shipped_interference_is_positive_for_every_group(shipped):
+    for d in shipped.polynomial.distances:
+        for n in range(2, 9):
+            assert shipped.interference(n, d) > 0, (n, d)
+
+
+def test_shipped_exponential_fit_keeps_the_papers_bound(shipped):
+    per = shipped.source["fit"]["exponential"]["per_distance"]
+    assert len(per) == 7
+    assert max(e["max_rel_error"] for e in per) < PAPER1_EXP_MAX_REL_ERROR
