@@ -201,3 +201,24 @@ def calibrate_world(
     return CalibrationResult(
         params=params, rms_gap=value, trials=len(study.trials), gap=gap_table(df)
     )
+
+
+def markdown_table(df: pd.DataFrame) -> str:
+    """Ours beside Table 1's, ``delivered(N) / (N delivered(1))`` per N (rows) and distance
+    (columns) as ``ours / paper``, with the cells more than 0.05 apart in bold."""
+    ours = ratio_table(df)
+    dists = list(ours.columns)
+    lines = [
+        "| N | " + " | ".join(f"d = {d:g}" for d in dists) + " |",
+        "|---|" + "---:|" * len(dists),
+    ]
+    for n in ours.index:
+        if n < 2:
+            continue
+        cells = []
+        for d in dists:
+            o, p = float(ours.loc[n, d]), table1_group_ratio(int(n), d)
+            text = f"{o:.3f} / {p:.3f}"
+            cells.append(f"**{text}**" if abs(o - p) > 0.05 else text)
+        lines.append(f"| {int(n)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)

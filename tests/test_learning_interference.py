@@ -94,7 +94,7 @@ def test_exponential_fit_on_the_capacity_handles_robots_that_beat_eq2():
     pred = n * wc(150.0)
     ratio = np.array([1.05, 1.02, 0.97, 0.93, 0.90, 0.86, 0.83])
     r = li.fit_exponential(n, ratio * pred, pred)
-    assert r["method"] == "capacity"
+    assert r["method"] in ("capacity", "minimax")
     assert r["points_with_ratio_ge_1"] == 2
     assert all(np.isfinite([r["alpha"], r["beta"], r["gamma"]]))
     assert 0.04 < r["max_rel_error"] < 0.1  # eq. 7 cannot exceed Σ wc: >= 1 - 1/1.05 at N = 2

@@ -163,7 +163,10 @@ def test_event_mode_stops_at_decisions_and_tick_mode_steps_one():
 
 
 def test_needs_decision_reported_when_a_robot_is_freed():
-    env = mrta_env.parallel_env("interference", **{"robots.0.count": 2, "world.ticks": 5000})
+    # an object of 40 (the preset's is never used up): its last load frees the robots
+    env = mrta_env.parallel_env(
+        "interference", **{"robots.0.count": 2, "world.ticks": 5000, "tasks.weight": 40}
+    )
     obs, infos = env.reset(seed=0)
     assert all(i["needs_decision"] for i in infos.values())
     saw = False
@@ -205,7 +208,7 @@ def test_termination_when_all_visit_tasks_done():
 def test_reward_counts_delivered_weight_and_on_time_bonus():
     env = mrta_env.parallel_env(
         "interference",
-        **{"robots.0.count": 3, "world.ticks": 6000, "tasks.deadline": 100000},
+        **{"robots.0.count": 3, "world.ticks": 6000, "tasks.deadline": 100000, "tasks.weight": 40},
         **{"env.reward": {"weight": 1.0, "on_time_bonus": 10.0}},
     )
     env.reset(seed=0)

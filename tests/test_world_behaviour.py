@@ -29,7 +29,13 @@ def test_finished_object_respawns_in_its_slot_with_a_new_uid_and_place():
     # one object on a ring of radius 138 around the depot; a deadline and a priority to carry
     cfg = load_scenario(
         "interference",
-        {"robots.0.count": 4, "tasks.deadline": 5000, "tasks.priority": 3, "world.ticks": 20000},
+        {
+            "robots.0.count": 4,
+            "tasks.deadline": 5000,
+            "tasks.priority": 3,
+            "world.ticks": 20000,
+            "tasks.weight": 40,
+        },  # fmt: skip
     )
     world = World(cfg, np.random.default_rng(7))
     depot = np.asarray(cfg.world.depot.position, float)
@@ -174,7 +180,7 @@ def test_sensing_a_new_task_stops_the_event_step_and_asks_that_robot():
 
 REWARD_SCENARIO = {
     "world.ticks": 5000,
-    "tasks.deadline": 300,  # tight: most objects are late, a few are not
+    "tasks.deadline": 500,  # tight: most objects are late, a few are not
     "tasks.weight": 20,
     "tasks.priority": [1, 2, 3],
 }

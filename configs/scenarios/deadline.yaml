@@ -7,12 +7,13 @@ world:
   ticks: 35000
   substeps: 4
   collisions: true
-  depot: {position: [560, 200], radius: 20}
+  depot: {position: [560, 200], radius: 18.7}
+  reach: 2.9
   known_tasks: true
   sensor_range: 60
   comm_range: null
 robots:
-  - {count: 10, load_capacity: 2, speed: 3, radius: 5}
+  - {count: 10, load_capacity: 2, speed: 3, radius: 8.0}
 tasks:
   kind: transport
   count: 3
@@ -21,9 +22,18 @@ tasks:
   priority: 1
   spawn: {mode: uniform}
   respawn: true
+  size: 5.5
 env:
   step_mode: event
   decision_interval: 50
   observation: dict
   strict_actions: false
   reward: {weight: 1.0, on_time_bonus: 10.0, late_penalty: 0.0, distance: 0.0}
+# calibrated to paper 1's Table 1 (`mrta calibrate-world`, docs/interference.md): the paper
+# fixes C = 2 and V = 3 but not the robots' size, their avoidance, the depot's and objects'
+# size nor how close a robot must come to load or unload
+behaviour:
+  avoid_robot_gain: 5.0
+  avoid_robot_range: 3.6
+  avoid_static_gain: 1.4
+  avoid_static_range: 10.1

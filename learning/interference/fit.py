@@ -65,11 +65,13 @@ def fit_exponential(
 ) -> dict[str, Any]:
     """Fit eq. 7, ``capacity = Σwc (1 − e^{p(N)})``, ``p = α N² + β N + γ``, on N > 1.
 
-    Two estimates: ``loglinear`` (least squares of ``log(1 − capacity/Σwc)`` on the points
-    where it is defined, i.e. capacity < Σwc) and ``capacity`` (least squares of the relative
-    capacity error, started from the log-linear one or from a constant p). The one with the
-    smaller max relative error of the capacity is returned, with both errors."""
-    from scipy.optimize import least_squares
+    Three estimates: ``loglinear`` (least squares of ``log(1 − capacity/Σwc)`` on the points
+    where it is defined, i.e. capacity < Σwc), ``capacity`` (least squares of the relative
+    capacity error, started from the log-linear one or from a constant p) and ``minimax`` (the
+    largest relative error minimised, from ``capacity``). The one with the smallest max
+    relative error of the capacity is returned, with every estimate's error. ``predicted`` is
+    the individual utility of the group (N x one robot, or Σ eq. 2)."""
+    from scipy.optimize import least_squares, minimize
 
     n = np.asarray(n, float)
     y = np.asarray(capacity, float)
@@ -102,6 +104,13 @@ def fit_exponential(
         if best is None or sol.cost < best.cost:
             best = sol
     candidates["capacity"] = best.x
+    # the paper reports the largest relative error ("lower than a 5.3%"): also minimise that
+    # directly, from the least-squares solution (Nelder-Mead: the max is not smooth)
+    minimax = minimize(
+        max_rel, best.x, method="Nelder-Mead",
+        options={"maxiter": 20000, "xatol": 1e-10, "fatol": 1e-12},
+    )  # fmt: skip
+    candidates["minimax"] = minimax.x
     errors = {k: max_rel(v) for k, v in candidates.items()}
     method = min(errors, key=errors.get)
     coef = candidates[method]
