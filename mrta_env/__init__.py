@@ -3,6 +3,9 @@
 >>> import mrta_env
 >>> env = mrta_env.parallel_env("deadline", **{"tasks.deadline": 900})
 >>> obs, infos = env.reset(seed=0)
+
+Every preset is also a versioned PettingZoo module (``mrta_env.deadline_v0.parallel_env()``),
+registered on import: ``pettingzoo.make("parallel", "mrta/deadline_v0")``.
 """
 
 from mrta_env.config import (
@@ -12,14 +15,18 @@ from mrta_env.config import (
     load_scenario,
     preset_names,
 )
-from mrta_env.env import AgentKeyError, MRTAParallelEnv, env, parallel_env, raw_env
+from mrta_env.env import AgentKeyError, MRTAAECEnv, MRTAParallelEnv, env, parallel_env, raw_env
+from mrta_env.registration import register_envs
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
 __version__ = "0.1.0"
 
+register_envs()
+
 __all__ = [
     "AgentKeyError",
     "ConfigError",
+    "MRTAAECEnv",
     "MRTAParallelEnv",
     "RobotView",
     "ScenarioConfig",

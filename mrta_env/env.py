@@ -30,14 +30,23 @@ multi-robot task allocation auction methods*, §3).
 | K + 1   | release: stop serving (idle; exploring when tasks are found by sensing)   |
 
 A robot that changes task or releases while carrying weight delivers it first: no weight is
-ever dropped. ``action_mask`` marks the valid values now. A masked or out-of-range action is a
+ever dropped. ``action_mask`` marks the valid values now; the mask handed out (in the
+observation, and in ``infos`` for flat observations) is a copy, and the env checks actions
+against its own, so editing a returned mask changes nothing. An action is an *integer*: a
+Python ``int``, a numpy integer scalar or one-element integer array, or a one-element integer
+torch tensor (what SB3, TorchRL and RLlib hand back). A masked or out-of-range integer is a
 no-op counted in ``infos[agent]["invalid_action"]``; with ``env.strict_actions: true`` it raises
-``ValueError`` naming the agent and the action. Unknown or missing agent keys always raise.
+``ValueError`` naming the agent and the action. Anything that is not an integer (a float such as
+``1.5`` or ``2.0``, NaN, a bool, a string, ``None``) is a client bug, not a choice: it always
+raises ``ValueError`` naming the agent, the value and the allowed range, and nothing of the step
+is applied. Unknown or missing agent keys always raise.
 
 ### Observations
 
 ``observation: dict`` (default) gives ``{"observation": Box(D,), "action_mask": Box(K+2,)}``;
-``observation: flat`` gives one ``Box(D + K + 2,)`` with the mask appended (for SuperSuit/SB3).
+``observation: flat`` gives one ``Box(D + K + 2,)`` with the mask appended (for SuperSuit/SB3)
+and, as PettingZoo's flat envs do, the mask again in ``infos[agent]["action_mask"]`` (int8), where
+``TerminateIllegalWrapper``, TorchRL and MaskablePPO look for it.
 With K task slots and M = ``env.nearby_robots``, D = 15 + K + 10 K + 4 M:
 
 | index              | field                                                        | range   |
@@ -92,26 +101,41 @@ Truncated at ``world.ticks`` ticks, or after exactly ``max_cycles`` steps when g
 ``parallel_env(scenario="deadline", render_mode=None, max_cycles=None, **overrides)``:
 ``scenario`` is a preset name, a YAML path, a mapping or a :class:`ScenarioConfig`; overrides
 are dotted keys, e.g. ``parallel_env("deadline", **{"tasks.deadline": 900})``.
+
+### Versions and registry
+
+Every preset is also a versioned module with ``env``, ``parallel_env`` and ``raw_env``
+(``mrta_env.deadline_v0``) and is registered with PettingZoo on import
+(``pettingzoo.make("parallel", "mrta/deadline_v0")``); a preset env's ``metadata["name"]`` is
+its versioned name, any other scenario's ``mrta_env_v0`` (:mod:`mrta_env.registration`).
+
+### Copies
+
+``copy.deepcopy(env)`` and ``pickle`` give an env that continues exactly like the original
+with the same actions, also while robots are in contact: see :meth:`World.__getstate__
+<mrta_env.world.World.__getstate__>` (copying re-seats the original's physics too).
 """
 
 from __future__ import annotations
 
 import functools
+import reprlib
 from typing import Any
 
 import gymnasium
 import numpy as np
 from gymnasium.utils import seeding
-from pettingzoo import ParallelEnv
-from pettingzoo.utils import parallel_to_aec, wrappers
+from pettingzoo import AECEnv, ParallelEnv
+from pettingzoo.utils import AgentSelector, wrappers
 
 from mrta_env import kernel as kn
 from mrta_env import observe as ob
 from mrta_env.config import ScenarioConfig, load_scenario
+from mrta_env.registration import env_name
 from mrta_env.snapshot import Snapshot, take_snapshot
 from mrta_env.world import World
 
-__all__ = ["AgentKeyError", "MRTAParallelEnv", "parallel_env", "raw_env", "env"]
+__all__ = ["AgentKeyError", "MRTAAECEnv", "MRTAParallelEnv", "parallel_env", "raw_env", "env"]
 
 N_SELF, N_TASK, N_NEAR = ob.N_SELF, ob.N_TASK, ob.N_NEAR
 N_STATE_ROBOT = 6
@@ -150,6 +174,7 @@ class MRTAParallelEnv(ParallelEnv):
         if max_cycles is not None and (not isinstance(max_cycles, int) or max_cycles < 1):
             raise ValueError(f"max_cycles={max_cycles!r}: must be a positive integer or None")
         self.config: ScenarioConfig = load_scenario(scenario, overrides)
+        self.metadata = {**type(self).metadata, "name": env_name(scenario)}
         self.render_mode = render_mode
         self.max_cycles = max_cycles
         cfg = self.config
@@ -161,9 +186,12 @@ class MRTAParallelEnv(ParallelEnv):
         self.agents: list[str] = []
         self._obs_dim = ob.obs_dim(self.K, self.M)
         self._build_spaces()
+        self.observation_spaces = dict.fromkeys(self.possible_agents, self._obs_space)
+        self.action_spaces = dict.fromkeys(self.possible_agents, self._act_space)
         self._obs_buf = np.zeros((self.n, self._obs_dim), np.float32)
         self._mask_buf = np.zeros((self.n, self.K + 2), np.int8)
-        self._mask = self._mask_buf
+        self._mask = self._mask_buf.copy()  # private: what step() validates against
+        self._public_mask = self._mask  # the copy handed out this step
         self.np_random, self._np_random_seed = seeding.np_random(None)
         self.world: World | None = None
         self._renderer = None
@@ -263,7 +291,8 @@ class MRTAParallelEnv(ParallelEnv):
             raise AgentKeyError(
                 f"actions are missing for agent(s) {missing!r}; every live agent acts"
             )
-        mask = self._mask  # the world has not changed since the last observation
+        # the env's own mask (never the copy handed out): the world has not changed since
+        mask = self._mask
         invalid = np.zeros(self.n, np.int64)
         strict = self.config.env.strict_actions
         K = self.K
@@ -273,15 +302,18 @@ class MRTAParallelEnv(ParallelEnv):
                 continue  # keep: the common case
             i = self.agent_index[agent]
             a = _as_int(action)
-            if a is None or not (0 <= a < K + 2) or not mask[i, a]:
+            if a is None:
+                raise ValueError(
+                    f"invalid action {reprlib.repr(action)} ({type(action).__name__}) for agent "
+                    f"{agent!r}: it is not an integer; actions are integers in 0..{K + 1} (int, "
+                    f"numpy or torch integer scalar; valid now: "
+                    f"{np.flatnonzero(mask[i]).tolist()}); nothing was applied"
+                )
+            if not (0 <= a < K + 2) or not mask[i, a]:
                 if strict:
-                    why = (
-                        "is not an integer"
-                        if a is None
-                        else (f"is outside 0..{K + 1}" if not (0 <= a < K + 2) else "is masked now")
-                    )
+                    why = f"is outside 0..{K + 1}" if not (0 <= a < K + 2) else "is masked now"
                     raise ValueError(
-                        f"invalid action {action!r} for agent {agent!r}: it {why} "
+                        f"invalid action {reprlib.repr(action)} for agent {agent!r}: it {why} "
                         f"(valid now: {np.flatnonzero(mask[i]).tolist()}); nothing was applied"
                     )
                 invalid[i] = 1
@@ -347,8 +379,8 @@ class MRTAParallelEnv(ParallelEnv):
             self.M, self._obs_buf, self._mask_buf,
         )  # fmt: skip
         obs = self._obs_buf.copy()
-        mask = self._mask_buf.copy()
-        self._mask = mask
+        self._mask = self._mask_buf.copy()  # private: step() validates against it
+        mask = self._public_mask = self._mask.copy()  # handed out: clients may edit it
         if self.config.env.observation == "flat":
             flat = np.concatenate([obs, mask.astype(np.float32)], axis=1)
             return {a: flat[i] for i, a in enumerate(self.agents)}
@@ -358,7 +390,7 @@ class MRTAParallelEnv(ParallelEnv):
 
     def _infos(self, needs: np.ndarray, elapsed: int, invalid: np.ndarray) -> dict[str, dict]:
         tick = self.world.tick
-        return {
+        infos = {
             a: {
                 "elapsed_ticks": int(elapsed),
                 "needs_decision": bool(needs[i]),
@@ -368,6 +400,11 @@ class MRTAParallelEnv(ParallelEnv):
             for i, a in enumerate(self.possible_agents)
             if a in self.agents
         }
+        if self.config.env.observation == "flat":  # PettingZoo's place for a flat env's mask
+            mask = self._public_mask
+            for a, info in infos.items():
+                info["action_mask"] = mask[self.agent_index[a]]
+        return infos
 
     def state(self) -> np.ndarray:
         """Global state for centralised critics: per robot (x/W, y/H, load/C, status/4,
@@ -450,16 +487,26 @@ class MRTAParallelEnv(ParallelEnv):
 
 
 def _as_int(action: Any) -> int | None:
+    """The integer an action stands for, or None if it is not an integer: ``int``, numpy integer
+    scalars, one-element integer numpy arrays (0-d included) and one-element integer torch
+    tensors (recognised by their dtype, without importing torch). Bools are not actions."""
     if isinstance(action, (bool, np.bool_)):
         return None
     if isinstance(action, (int, np.integer)):
         return int(action)
+    if isinstance(action, np.ndarray):
+        if action.size == 1 and np.issubdtype(action.dtype, np.integer):
+            return int(action.reshape(()))
+        return None
+    dtype = getattr(action, "dtype", None)
     if (
-        isinstance(action, np.ndarray)
-        and action.size == 1
-        and np.issubdtype(action.dtype, np.integer)
+        hasattr(dtype, "is_floating_point")  # a torch dtype
+        and not dtype.is_floating_point
+        and not dtype.is_complex
+        and str(dtype) != "torch.bool"
+        and action.numel() == 1
     ):
-        return int(action.reshape(()))
+        return int(action.item())
     return None
 
 
@@ -473,14 +520,109 @@ def parallel_env(
     return MRTAParallelEnv(scenario, render_mode=render_mode, max_cycles=max_cycles, **overrides)
 
 
+class MRTAAECEnv(AECEnv):
+    """The AEC env: :class:`MRTAParallelEnv` played in turns, as PettingZoo's
+    ``parallel_to_aec`` does it (every live agent acts in order; the parallel step runs after
+    the last one), but as a raw env of its own: its ``unwrapped`` is itself, so AEC wrappers
+    that edit the raw env's turn state (``TerminateIllegalWrapper`` writes
+    ``env.unwrapped.terminations``) edit this env. The parallel env's public attributes and
+    methods (``snapshot()``, ``metrics()``, ``config``, ``world``, ``agent_index``, ...) read
+    through; the parallel env itself is :attr:`parallel_env`."""
+
+    def __init__(self, parallel: MRTAParallelEnv):
+        super().__init__()
+        self.env = parallel
+        self.metadata = {**parallel.metadata, "is_parallelizable": True}
+        self.render_mode = parallel.render_mode
+        self.possible_agents = parallel.possible_agents
+        self.observation_spaces = parallel.observation_spaces
+        self.action_spaces = parallel.action_spaces
+        self.state_space = parallel.state_space
+        self.agents = []
+
+    @property
+    def parallel_env(self) -> MRTAParallelEnv:
+        """The wrapped :class:`MRTAParallelEnv`."""
+        return self.env
+
+    def observation_space(self, agent: str) -> gymnasium.Space:
+        return self.env.observation_space(agent)
+
+    def action_space(self, agent: str) -> gymnasium.Space:
+        return self.env.action_space(agent)
+
+    def reset(self, seed: int | None = None, options: dict | None = None) -> None:
+        self._observations, self.infos = self.env.reset(seed=seed, options=options)
+        self.agents = list(self.env.agents)
+        self._actions: dict[str, Any] = {}
+        self._agent_selector = AgentSelector(self.agents)
+        self.agent_selection = self._agent_selector.reset()
+        self.rewards = dict.fromkeys(self.agents, 0.0)
+        self._cumulative_rewards = dict.fromkeys(self.agents, 0.0)
+        self.terminations = dict.fromkeys(self.agents, False)
+        self.truncations = dict.fromkeys(self.agents, False)
+
+    def observe(self, agent: str) -> Any:
+        return self._observations[agent]
+
+    def step(self, action: Any) -> None:
+        agent = self.agent_selection
+        if self.terminations[agent] or self.truncations[agent]:
+            self._actions.pop(agent, None)
+            self._was_dead_step(action)
+            return
+        self._actions[agent] = action
+        if not self._agent_selector.is_last():
+            if self._agent_selector.is_first():
+                self._clear_rewards()
+            self.agent_selection = self._agent_selector.next()
+            return
+        obs, rewards, terms, truncs, infos = self.env.step(self._actions)
+        self._actions = {}
+        self._observations = dict(obs)
+        self.rewards = dict(rewards)
+        self._cumulative_rewards = dict(rewards)
+        self.terminations = dict(terms)
+        self.truncations = dict(truncs)
+        self.infos = dict(infos)
+        if self.env.agents:
+            self._agent_selector = AgentSelector(self.env.agents)
+            self.agent_selection = self._agent_selector.reset()
+        self._deads_step_first()
+
+    def state(self) -> np.ndarray:
+        return self.env.state()
+
+    def render(self):
+        return self.env.render()
+
+    def close(self) -> None:
+        self.env.close()
+
+    def snapshot(self) -> Snapshot:
+        """The parallel env's :meth:`~MRTAParallelEnv.snapshot`."""
+        return self.env.snapshot()
+
+    def metrics(self) -> dict[str, float]:
+        """The parallel env's :meth:`~MRTAParallelEnv.metrics`."""
+        return self.env.metrics()
+
+    def __getattr__(self, name: str) -> Any:
+        # only reached for names the AEC env lacks; never for dunders or before ``env`` is set
+        # (pickle probes ``__setstate__`` on an empty instance)
+        if name.startswith("__") or name == "env":
+            raise AttributeError(name)
+        return getattr(self.env, name)
+
+
 def raw_env(
     scenario: str | ScenarioConfig | dict = "deadline",
     render_mode: str | None = None,
     max_cycles: int | None = None,
     **overrides: Any,
-):
-    """The AEC env (``parallel_to_aec``) without the order-enforcing wrappers."""
-    return parallel_to_aec(parallel_env(scenario, render_mode, max_cycles, **overrides))
+) -> MRTAAECEnv:
+    """The AEC env (:class:`MRTAAECEnv`) without the order-enforcing wrappers."""
+    return MRTAAECEnv(parallel_env(scenario, render_mode, max_cycles, **overrides))
 
 
 @functools.wraps(raw_env)

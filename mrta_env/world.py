@@ -236,15 +236,42 @@ class World:
         self._batch_io = _BatchIO(self.space, self._read_buf, self._write_buf)
 
     def __getstate__(self) -> dict:
+        """Pickle and ``copy.deepcopy`` support: a copy continues exactly like the original.
+
+        Chipmunk keeps state that pickling cannot carry faithfully: the contact impulses it
+        caches between steps to warm-start the solver (pymunk restores the cached arbiters but
+        not their per-step bookkeeping) and its spatial index, whose shape decides the order
+        in which contacts are solved. A copied space therefore continues slightly differently
+        from its original whenever bodies touch. So a copy carries no space: it builds a fresh
+        one from the world's arrays (every body where it is now), and the *original* swaps its
+        own space for a fresh one built the same way. Original and copies then continue from
+        identical, cache-free physics, bit for bit, in this process or another. A world that is
+        never copied is never touched (its trajectory is that of its seed); a world copied at
+        tick t follows, from t on, the trajectory every copy follows (the solver is not
+        warm-started in the first substep after the copy). Velocities need no copying: the
+        behaviour sets every body's velocity at the start of every tick. Cost: two space
+        builds per copy, no serialisation of pymunk objects.
+        """
+        if self.space is not None:
+            self._rebuild_space()
         state = self.__dict__.copy()
-        for key in ("_read_buf", "_write_buf", "_batch_io"):
-            state.pop(key, None)
+        if self.space is not None:
+            for key in ("space", "_task_bodies", "_read_buf", "_write_buf", "_batch_io"):
+                del state[key]
+            del state["_body_pos"]  # a view of the space's buffer: rebuilt with it
         return state
 
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
-        if self.space is not None:
-            self._bind_buffers()
+        if "space" not in state:
+            self._rebuild_space()
+
+    def _rebuild_space(self) -> None:
+        """A fresh space with every body where it is now (the behaviour's last velocities
+        kept); see :meth:`__getstate__`."""
+        vel = self.vel_out.copy()
+        self._build_space()
+        self.vel_out[:] = vel
 
     def _refill_wander(self) -> None:
         m = self._wander_margin

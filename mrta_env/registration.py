@@ -1,0 +1,91 @@
+"""Versioned names of the shipped presets and their entries in PettingZoo's registry.
+
+Each preset is an env with a version, as in PettingZoo and MPE2: a module
+``mrta_env.<preset>_v<N>`` exposes ``env``, ``parallel_env`` and ``raw_env`` (the preset with
+keyword overrides), its ``metadata["name"]`` is ``<preset>_v<N>``, and importing ``mrta_env``
+registers ``mrta/<preset>_v<N>`` for ``pettingzoo.make("parallel" | "aec", ...)``. A preset's
+version goes up when its dynamics, spaces or rewards change in a way that breaks comparisons
+with earlier results; a new preset is one YAML file, one line in :data:`PRESET_VERSIONS` and a
+three-line module.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib
+from pathlib import Path
+from typing import Any
+
+__all__ = ["NAMESPACE", "PRESET_VERSIONS", "env_name", "preset_api", "register_envs"]
+
+#: registry namespace: ``mrta/deadline_v0``
+NAMESPACE = "mrta"
+#: version of every shipped preset (one source: the modules, metadata and registry follow it)
+PRESET_VERSIONS: dict[str, int] = {
+    "deadline": 0,
+    "dynamic_assignment": 0,
+    "interference": 0,
+    "priorities": 0,
+}
+#: ``metadata["name"]`` of an env built from anything but a preset name
+GENERIC_NAME = "mrta_env_v0"
+
+
+def versioned_name(preset: str) -> str:
+    """``deadline`` -> ``deadline_v0``."""
+    return f"{preset}_v{PRESET_VERSIONS[preset]}"
+
+
+def env_name(scenario: Any) -> str:
+    """``metadata["name"]`` of an env built from ``scenario``: the versioned preset name for a
+    preset name (overrides are parameters of the preset, as MPE2's ``N``), else
+    :data:`GENERIC_NAME`."""
+    if isinstance(scenario, str) and scenario in PRESET_VERSIONS and not Path(scenario).is_file():
+        return versioned_name(scenario)
+    return GENERIC_NAME
+
+
+def preset_api(preset: str):
+    """``(env, parallel_env, raw_env)`` of one preset, for its versioned module: the
+    functions of :mod:`mrta_env.env` with ``scenario`` fixed."""
+    env_module = importlib.import_module("mrta_env.env")  # the package's ``env`` is a function
+
+    def parallel_env(
+        render_mode: str | None = None, max_cycles: int | None = None, **overrides: Any
+    ):
+        return env_module.parallel_env(preset, render_mode, max_cycles, **overrides)
+
+    def raw_env(render_mode: str | None = None, max_cycles: int | None = None, **overrides: Any):
+        return env_module.raw_env(preset, render_mode, max_cycles, **overrides)
+
+    def env(render_mode: str | None = None, max_cycles: int | None = None, **overrides: Any):
+        return env_module.env(preset, render_mode, max_cycles, **overrides)
+
+    name = versioned_name(preset)
+    for fn, what in (
+        (parallel_env, "ParallelEnv"),
+        (raw_env, "AEC env without wrappers"),
+        (env, "AEC env with PettingZoo's standard wrappers"),
+    ):
+        fn.__qualname__ = fn.__name__
+        fn.__module__ = f"mrta_env.{name}"
+        fn.__doc__ = (
+            f"The ``{preset}`` preset's {what} (``{name}``); keyword arguments are dotted "
+            f"overrides, as for :func:`mrta_env.{fn.__name__}`."
+        )
+    return env, parallel_env, raw_env
+
+
+@functools.cache
+def register_envs() -> None:
+    """Register every preset as ``mrta/<preset>_v<N>`` in PettingZoo's AEC and parallel
+    registries (PettingZoo versions without a registry are left alone). Idempotent."""
+    import pettingzoo
+
+    register = getattr(pettingzoo, "register", None)
+    if register is None:
+        return
+    for preset in PRESET_VERSIONS:
+        name = versioned_name(preset)
+        for kind, fn in (("aec", "env"), ("parallel", "parallel_env")):
+            register(kind, f"{NAMESPACE}/{name}", entry_point=f"mrta_env.{name}:{fn}")
