@@ -36,12 +36,19 @@ encountered, and the period of last update." Each robot ``i`` keeps one record p
                                    (-1: never met, directly or through others)
 ``belief_task[i, r]``              task slot ``r`` was assigned to then (-1: none)
 ``belief_uid[i, r]``               uid of that task (a slot's uid changes when it respawns)
-``belief_cost[i, r, :]``           ``r``'s task costs then: its distance to every task slot
+``belief_pos[i, r, :]``            ``r``'s position then; its task costs then are its
+                                   distances from there to the task slots then
+                                   (``belief(i, r)["costs"]``)
 ``belief_distance[i, r]``          distance ``r`` had travelled then (odometry)
 ``belief_eta[i, r]``               tick by which ``r`` should reach ``belief_task``, from its
                                    cost and speed then (``ceil(cost / speed) + 2`` ticks)
 ``belief_done[i, r]``              ``r`` had reached its task (it leaves the allocation)
 =================================  =========================================================
+
+The task costs are kept as the position they were measured from, and the policy keeps the
+history of every slot's position (a slot moves only when its task respawns), so each cost
+vector is recomputed exactly when asked for: memory is ``O(n^2 + n K)`` (about 60 MB at
+n = K = 1000) instead of the ``n x n x K`` cost table (8 GB at n = K = 1000).
 
 Every iteration each robot first refreshes its own record (``stamp = now``); then, inside every
 connected component, the records are merged multi-hop: for every robot ``r`` the record with the
@@ -105,6 +112,7 @@ al. 2008). ``rounds`` / ``last_rounds`` count the synchronous rounds used.
 
 from __future__ import annotations
 
+import bisect
 import math
 from typing import Any
 
@@ -145,7 +153,11 @@ class DynamicAllocation(Policy):
         self.stamp = np.full((n, n), -1, dtype=np.int64)
         self.belief_task = np.full((n, n), -1, dtype=np.int64)
         self.belief_uid = np.full((n, n), -1, dtype=np.int64)
-        self.belief_cost = np.zeros((n, n, K))
+        self.belief_pos = np.zeros((n, n, 2))
+        # per slot: ticks at which its position changed and the positions (for belief costs)
+        self._slot_ticks: list[list[int]] = [[] for _ in range(K)]
+        self._slot_xy: list[list[tuple[float, float]]] = [[] for _ in range(K)]
+        self._slot_last = np.full((K, 2), np.nan)
         self.belief_distance = np.zeros((n, n))
         self.belief_eta = np.zeros((n, n), dtype=np.int64)
         self.belief_done = np.zeros((n, n), dtype=bool)
@@ -165,11 +177,30 @@ class DynamicAllocation(Policy):
             "stamp": int(self.stamp[h, s]),
             "task": int(self.belief_task[h, s]),
             "uid": int(self.belief_uid[h, s]),
-            "costs": self.belief_cost[h, s].copy(),
+            "costs": self._costs_then(self.belief_pos[h, s], int(self.stamp[h, s])),
             "distance": float(self.belief_distance[h, s]),
             "eta": int(self.belief_eta[h, s]),
             "done": bool(self.belief_done[h, s]),
         }
+
+    def _costs_then(self, pos: np.ndarray, tick: int) -> np.ndarray:
+        """Distances from ``pos`` to every task slot where it was at ``tick`` (an iteration's
+        tick; zeros for a record never written), computed as :meth:`act` computes costs."""
+        if tick < 0:
+            return np.zeros(self.K)
+        tpos = np.zeros((self.K, 2))
+        for k in range(self.K):
+            j = bisect.bisect_right(self._slot_ticks[k], tick) - 1
+            tpos[k] = self._slot_xy[k][j]
+        return np.hypot(pos[0] - tpos[:, 0], pos[1] - tpos[:, 1])
+
+    def _note_task_positions(self, tpos: np.ndarray, now: int) -> None:
+        """Append the slots whose position changed since the last iteration to their history."""
+        moved = np.flatnonzero(np.any(tpos != self._slot_last, axis=1))
+        for k in moved:
+            self._slot_ticks[k].append(now)
+            self._slot_xy[k].append((float(tpos[k, 0]), float(tpos[k, 1])))
+        self._slot_last[moved] = tpos[moved]
 
     # ------------------------------------------------------------------ one iteration
 
@@ -199,7 +230,8 @@ class DynamicAllocation(Policy):
 
         # Paper 3 §3: each robot refreshes its own record (period of last update = now) ...
         ids = np.arange(n)
-        self._write_records(ids, ids, assign, uid, cost, speed, now)
+        self._note_task_positions(tpos.reshape(K, 2), now)
+        self._write_records(ids, ids, assign, uid, pos, cost, speed, now)
         self.belief_distance[ids, ids] = self.odometry
         self.belief_done[ids, ids] = self.done
 
@@ -256,13 +288,13 @@ class DynamicAllocation(Policy):
 
     # ------------------------------------------------------------------ information
 
-    def _write_records(self, holders, subjects, task, uid, cost, speed, now) -> None:
+    def _write_records(self, holders, subjects, task, uid, pos, cost, speed, now) -> None:
         self.stamp[holders, subjects] = now
         self.belief_task[holders, subjects] = task
         self.belief_uid[holders, subjects] = (
             np.where(task >= 0, uid[np.maximum(task, 0)], -1) if self.K else -1
         )
-        self.belief_cost[holders, subjects] = cost
+        self.belief_pos[holders, subjects] = pos  # the costs ``cost`` were measured from here
         self.belief_eta[holders, subjects] = self._eta(cost, task, speed, now)
 
     def _eta(self, cost: np.ndarray, task: np.ndarray, speed: np.ndarray, now: int) -> np.ndarray:
@@ -284,7 +316,7 @@ class DynamicAllocation(Policy):
             self.belief_distance,
             self.belief_eta,
             self.belief_done,
-            self.belief_cost,
+            self.belief_pos,
         ):
             arr[members] = arr[winner, subjects]
 

@@ -288,7 +288,8 @@ def test_information_state_is_newest_wins_multi_hop():
                     continue
                 _, targets, costs = by_tick[s]
                 assert policy.belief_task[i, r] == targets[r], (step, i, r)
-                assert np.allclose(policy.belief_cost[i, r], costs[r]), (step, i, r)
+                got = policy.belief(i, r)["costs"]
+                np.testing.assert_array_equal(got, costs[r], err_msg=f"{step} {i} {r}")
 
     ep = run("bertsekas", n, 1, comm_range=2.0, check=check)
     assert ep.terminated
@@ -344,3 +345,32 @@ def test_distance_and_iterations_fall_with_comm_range(n, perfect):
     assert its[0.0] > its[3.0] >= its[DIAGONAL], its
     full = [perfect[("bertsekas", n, s)].metrics["distance_total"] for s in SEEDS]
     assert [m["distance_total"] for m in res[DIAGONAL]] == full
+
+
+_MEMORY_CHILD = """
+import resource
+resource.setrlimit(resource.RLIMIT_AS, ({limit}, {limit}))
+import mrta_env, baselines
+env = mrta_env.parallel_env(
+    "dynamic_assignment",
+    **{{"robots.0.count": {n}, "tasks.count": {n}, "world.comm_range": 1.0}},
+)
+env.reset(seed=0)
+policy = baselines.make("lexicographic")
+policy.reset(env)
+for _ in range(3):
+    env.step(policy.act(env))
+print("costs", policy.belief(0, 0)["costs"].shape)
+"""
+
+
+def test_information_state_fits_in_memory_at_a_thousand_robots_and_tasks():
+    """n = K = 1000 under a 2 GB address-space limit: the records are O(n^2 + n K) (the
+    n x n x K cost table they replace needs 8 GB on its own)."""
+    import subprocess
+    import sys
+
+    code = _MEMORY_CHILD.format(limit=2 * 1024**3, n=1000)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert "costs (1000,)" in out.stdout
