@@ -238,19 +238,20 @@ class World:
     def __getstate__(self) -> dict:
         """Pickle and ``copy.deepcopy`` support: a copy continues exactly like the original.
 
-        Chipmunk keeps state that pickling cannot carry faithfully: the contact impulses it
-        caches between steps to warm-start the solver (pymunk restores the cached arbiters but
-        not their per-step bookkeeping) and its spatial index, whose shape decides the order
-        in which contacts are solved. A copied space therefore continues slightly differently
-        from its original whenever bodies touch. So a copy carries no space: it builds a fresh
-        one from the world's arrays (every body where it is now), and the *original* swaps its
-        own space for a fresh one built the same way. Original and copies then continue from
-        identical, cache-free physics, bit for bit, in this process or another. A world that is
-        never copied is never touched (its trajectory is that of its seed); a world copied at
-        tick t follows, from t on, the trajectory every copy follows (the solver is not
-        warm-started in the first substep after the copy). Velocities need no copying: the
-        behaviour sets every body's velocity at the start of every tick. Cost: two space
-        builds per copy, no serialisation of pymunk objects.
+        Chipmunk keeps state that pickling does not carry faithfully: the contact impulses it
+        caches between steps to warm-start the solver, and its spatial index, whose shape
+        decides the order in which contacts are found and solved. pymunk 7 pickles the cached
+        contacts, yet an unpickled space continues differently from its original from the
+        first step after the copy whenever bodies touch (its index is rebuilt, and the restored
+        contacts miss the solver's bookkeeping of the last step). So a copy carries no space:
+        it builds a fresh one from the world's arrays (every body where it is now), and the
+        *original* swaps its own space for a fresh one built the same way. Original and copies
+        then continue from identical, cache-free physics, bit for bit, in this process or
+        another. A world that is never copied is never touched (its trajectory is that of its
+        seed); a world copied at tick t follows, from t on, the trajectory every copy follows
+        (the solver is not warm-started in the first substep after the copy). Velocities need
+        no copying: the behaviour sets every robot's velocity at the start of every tick.
+        Cost: two space builds per copy, no serialisation of pymunk objects.
         """
         if self.space is not None:
             self._rebuild_space()
