@@ -291,8 +291,7 @@ class MRTAParallelEnv(ParallelEnv):
             raise AgentKeyError(
                 f"actions are missing for agent(s) {missing!r}; every live agent acts"
             )
-        # the env's own mask (never the copy handed out): the world has not changed since
-        mask = self._mask
+        mask = self._mask  # the env's own, never the copy handed out (the world has not moved)
         invalid = np.zeros(self.n, np.int64)
         strict = self.config.env.strict_actions
         K = self.K
@@ -307,14 +306,15 @@ class MRTAParallelEnv(ParallelEnv):
                     f"invalid action {reprlib.repr(action)} ({type(action).__name__}) for agent "
                     f"{agent!r}: it is not an integer; actions are integers in 0..{K + 1} (int, "
                     f"numpy or torch integer scalar; valid now: "
-                    f"{np.flatnonzero(mask[i]).tolist()}); nothing was applied"
+                    f"{reprlib.repr(np.flatnonzero(mask[i]).tolist())}); nothing was applied"
                 )
             if not (0 <= a < K + 2) or not mask[i, a]:
                 if strict:
                     why = f"is outside 0..{K + 1}" if not (0 <= a < K + 2) else "is masked now"
                     raise ValueError(
                         f"invalid action {reprlib.repr(action)} for agent {agent!r}: it {why} "
-                        f"(valid now: {np.flatnonzero(mask[i]).tolist()}); nothing was applied"
+                        f"(valid now: {reprlib.repr(np.flatnonzero(mask[i]).tolist())}); "
+                        "nothing was applied"
                     )
                 invalid[i] = 1
                 continue
