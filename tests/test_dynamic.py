@@ -367,10 +367,19 @@ print("costs", policy.belief(0, 0)["costs"].shape)
 def test_information_state_fits_in_memory_at_a_thousand_robots_and_tasks():
     """n = K = 1000 under a 2 GB address-space limit: the records are O(n^2 + n K) (the
     n x n x K cost table they replace needs 8 GB on its own)."""
+    import os
     import subprocess
     import sys
 
     code = _MEMORY_CHILD.format(limit=2 * 1024**3, n=1000)
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    # one thread per pool: on a many-core machine per-thread buffers would fill the address
+    # space for reasons that have nothing to do with the policy
+    one = dict.fromkeys(
+        ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"), "1"
+    )
+    env = {**os.environ, **one, "MALLOC_ARENA_MAX": "2"}
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=600, env=env
+    )
     assert out.returncode == 0, out.stderr[-2000:]
     assert "costs (1000,)" in out.stdout
