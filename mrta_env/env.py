@@ -126,7 +126,12 @@ import gymnasium
 import numpy as np
 from gymnasium.utils import seeding
 from pettingzoo import AECEnv, ParallelEnv
-from pettingzoo.utils import AgentSelector, wrappers
+from pettingzoo.utils import wrappers
+
+try:
+    from pettingzoo.utils import AgentSelector
+except ImportError:  # PettingZoo < 1.25 names the class agent_selector
+    from pettingzoo.utils import agent_selector as AgentSelector
 
 from mrta_env import kernel as kn
 from mrta_env import observe as ob
