@@ -3,7 +3,7 @@
 ``make_figures(df, exp, out_dir)`` draws every figure the experiment's grid keys and metric
 columns allow, and returns the paths written (PNG, written atomically). Each figure is the
 analogue of a paper figure; points are means over the seeds, error bars 95% confidence
-intervals (Student t, :func:`mrta.compare.ci95`).
+intervals (Student t, :func:`mrta.stats.ci95`).
 
 ========================  =====================================================  =====================
 file                      drawn when                                             analogue of
@@ -28,9 +28,7 @@ named ``<figure>__<key>-<value>.png``. Drawing uses matplotlib's object API on t
 from __future__ import annotations
 
 import math
-import os
 import re
-import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -42,17 +40,19 @@ from cycler import cycler
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from mrta.compare import _layout, ci95, grid_value_label, policy_labels, team_label
+from mrta.labels import grid_value_label, policy_labels
+from mrta.results import layout
+from mrta.stats import ci95
+from mrta.teams import team_label
 from mrta_env.config import ConfigError, ExperimentConfig, load_experiment, load_scenario
+from mrta_env.files import atomic_write
+from mrta_env.papers import PAPER1_DISTANCES
 from mrta_env.records import LATENESS_BINS
 
 if TYPE_CHECKING:
     import pandas as pd
 
 __all__ = ["make_figures", "FIGURES", "STYLE", "PAPER1_DISTANCES"]
-
-#: paper 1 §5.1: the object-depot distances D1..D7
-PAPER1_DISTANCES: tuple[float, ...] = (138, 184, 247, 282, 329, 359, 399)
 
 #: one look for every figure
 STYLE: dict[str, Any] = {
@@ -202,16 +202,8 @@ def _facets(
 
 
 def _save(fig: Figure, path: Path) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
-    os.close(fd)
-    try:
-        FigureCanvasAgg(fig)
-        fig.savefig(tmp, format="png")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    finally:
-        Path(tmp).unlink(missing_ok=True)
+    FigureCanvasAgg(fig)
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png"))
     return path
 
 
@@ -692,7 +684,7 @@ def make_figures(
         exp = load_experiment(exp)
     if df is None or not len(df):
         return []
-    _, grid, metrics = _layout(df, exp)
+    _, grid, metrics = layout(df, exp)
     try:
         base = load_scenario(exp.scenario, exp.set)
         kind = base.tasks.kind

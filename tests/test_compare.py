@@ -251,14 +251,15 @@ def test_bad_policy_is_refused_before_anything_is_written(tmp_path):
 
 
 #: the child of the SIGKILL test: ``compare`` with a test-only hook, installed from outside
-#: mrta.compare, that SIGKILLs the process right after the row number $MRTA_TEST_KILL_AFTER_ROWS
+#: mrta.results, that SIGKILLs the process right after the row number $MRTA_TEST_KILL_AFTER_ROWS
 #: (counted in this process) was appended: a kill at a known point, with no polling or timing
 KILLED_CHILD = """
 import os, signal, sys
 import mrta.compare as mc
+import mrta.results as mr
 
 kill_after = int(os.environ["MRTA_TEST_KILL_AFTER_ROWS"])
-append = mc._Appender.append
+append = mr.Appender.append
 appended = 0
 
 def append_then_die(self, fields):
@@ -268,7 +269,7 @@ def append_then_die(self, fields):
     if appended == kill_after:
         os.kill(os.getpid(), signal.SIGKILL)
 
-mc._Appender.append = append_then_die
+mr.Appender.append = append_then_die
 mc.compare(sys.argv[1], sys.argv[2], workers=1, progress=False, resume=sys.argv[3] == "resume")
 """
 

@@ -1,0 +1,136 @@
+"""Where a sweep's episodes run: a local process pool (:mod:`mrta_env.workers`) or Ray tasks.
+
+Both call :func:`run_episode` (a module-level function of plain arguments, so a pool or Ray can
+ship it) and hand every finished episode to ``on_result`` in the main process, which saves it
+at once.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+from mrta.errors import CompareError
+from mrta.grid import Episode
+
+__all__ = ["BACKENDS", "run_episode", "run_local", "run_ray"]
+
+OnResult = Callable[[Episode, dict[str, float]], None]
+
+
+def run_episode(
+    scenario: str | Mapping[str, Any],
+    overrides: Mapping[str, Any] | None,
+    policy_name: str,
+    params: Mapping[str, Any] | None,
+    seed: int,
+) -> dict[str, float]:
+    """Run one whole episode and return ``env.unwrapped.metrics()`` (floats, NaN = undefined).
+
+    ``scenario`` is a preset name, a YAML path or a mapping (a resolved scenario);
+    ``overrides`` dotted keys applied in order (the grid point)."""
+    import baselines
+    from baselines.rollout import run_episode as play
+
+    policy = baselines.make(policy_name, **dict(params or {}))
+    return play(scenario, policy, seed, overrides=overrides)
+
+
+def _failed(ep: Episode, exc: BaseException) -> CompareError:
+    return CompareError(
+        f"episode {ep.key} failed: {type(exc).__name__}: {exc}. The finished episodes are saved; "
+        "fix the cause and run again with resume to do the rest."
+    )
+
+
+def _args(scenario: Mapping[str, Any], ep: Episode) -> tuple:
+    return (dict(scenario), ep.overrides, ep.policy, ep.param_dict, ep.seed)
+
+
+def run_local(
+    scenario: Mapping[str, Any],
+    todo: Sequence[Episode],
+    workers: int,
+    on_result: OnResult,
+    progress: bool = False,
+    desc: str | None = None,
+    initial: int = 0,
+) -> None:
+    """Run ``todo`` on a pool of ``workers`` processes (1 = in this process)."""
+    from mrta_env.workers import JobFailed, imap
+
+    jobs = [_args(scenario, ep) for ep in todo]
+    try:
+        for i, metrics in imap(
+            run_episode, jobs, workers, progress=progress, desc=desc, initial=initial,
+            postfix=lambda i: f"{todo[i].policy} seed {todo[i].seed}",
+        ):  # fmt: skip
+            on_result(todo[i], metrics)
+    except JobFailed as failed:
+        raise _failed(todo[failed.index], failed.error) from failed.error
+
+
+def run_ray(
+    scenario: Mapping[str, Any],
+    todo: Sequence[Episode],
+    workers: int,
+    on_result: OnResult,
+    progress: bool = False,
+    desc: str | None = None,
+    initial: int = 0,
+) -> None:
+    """Run ``todo`` as Ray tasks: on the cluster named by ``RAY_ADDRESS``, else on a local Ray
+    started (and shut down) here with ``workers`` CPUs; an initialised Ray is used as it is."""
+    try:
+        import ray
+    except ImportError as exc:
+        raise CompareError(
+            "backend 'ray' needs Ray, which is not installed: pip install 'mrta-env[ray]' "
+            "(or use the local backend)"
+        ) from exc
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=initial + len(todo), initial=initial, desc=desc, unit="episode")
+    started = False
+    if not ray.is_initialized():
+        address = os.environ.get("RAY_ADDRESS")
+        if address:  # a cluster: every node needs mrta-env installed
+            ray.init(address=address)
+        else:
+            ray.init(num_cpus=max(1, workers), include_dashboard=False)
+        started = True
+    try:
+        remote = ray.remote(num_cpus=1, max_retries=0)(run_episode)
+        refs = {remote.remote(*_args(scenario, ep)): ep for ep in todo}
+        pending = list(refs)
+        try:
+            while pending:
+                ready, pending = ray.wait(pending, num_returns=1)
+                for ref in ready:
+                    ep = refs[ref]
+                    try:
+                        metrics = ray.get(ref)
+                    except Exception as exc:
+                        cause = getattr(exc, "cause", None) or exc
+                        raise _failed(ep, cause) from exc
+                    on_result(ep, metrics)
+                    if bar is not None:
+                        bar.update(1)
+        except BaseException:
+            for ref in pending:
+                with contextlib.suppress(Exception):  # already finished or gone
+                    ray.cancel(ref, force=True)
+            raise
+    finally:
+        if bar is not None:
+            bar.close()
+        if started:  # a local Ray we started is shut down; a cluster is only disconnected
+            ray.shutdown()
+
+
+#: backend name -> runner
+BACKENDS: dict[str, Callable[..., None]] = {"local": run_local, "ray": run_ray}
