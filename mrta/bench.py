@@ -7,7 +7,8 @@ Three figures, described in ``docs/benchmarks.md``:
    bodies (``World.physics_timer``). The ratio world/floor is the share of a tick that is
    physics; 1.0 would mean the kernel, the event loop and the allocation cost nothing.
 2. **PettingZoo-API steps/s** of ``mrta_env.parallel_env`` in tick mode, against MPE2's
-   ``simple_spread_v3.parallel_env(N=3)``, in interleaved rounds.
+   ``simple_spread_v4.parallel_env(N=3)`` (``simple_spread_v3`` before mpe2 1.2), in
+   interleaved rounds.
 3. **Wall time of paper 1's §6 workload**: 24 episodes (deadline 900 / 1200 / 1500 x 2
    policies x 4 seeds) of 35000 ticks through the env API in event mode, on 2 worker processes.
 
@@ -15,17 +16,16 @@ Three figures, described in ``docs/benchmarks.md``:
 >>> print(format_report(run_benchmarks(quick=True)))  # doctest: +SKIP
 
 Every item returns a dict with its figures, ``target`` and ``meets_target`` (``None`` only when
-the target does not apply: the reference is missing, or a quick run did not run the workload
-the target is stated for).
+the target was not judged: the reference is missing, or a quick run did not run the workload
+the target is stated for). A target not judged is never counted as met: ``skipped`` lists
+them, and ``meets_all_targets`` is ``True`` only when every target was judged and met.
 """
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import datetime as _dt
 import importlib
 import math
-import multiprocessing
 import os
 import platform
 import sys
@@ -44,6 +44,8 @@ __all__ = [
     "WORLD_TARGETS",
     "API_TARGET",
     "WORKLOAD_TARGET_S",
+    "MPE_MODULES",
+    "overall",
 ]
 
 #: world/floor ratio targets by robot count (no target is set for the other counts)
@@ -281,14 +283,29 @@ class _OursStepper:
         return time.perf_counter() - t0
 
 
+#: MPE2's simple_spread, newest name first (mpe2 1.2 renamed v3 to v4)
+MPE_MODULES: tuple[str, ...] = ("mpe2.simple_spread_v4", "mpe2.simple_spread_v3")
+
+
+def _simple_spread() -> Any:
+    """MPE2's simple_spread module under whichever name the installed mpe2 uses."""
+    errors = []
+    for name in MPE_MODULES:
+        try:
+            return importlib.import_module(name)
+        except ImportError as exc:
+            errors.append(f"{name}: {exc}")
+    raise ImportError("; ".join(errors))
+
+
 class _MPEStepper:
-    """MPE2 ``simple_spread_v3.parallel_env(N=3)`` stepped with random valid actions drawn up
-    front from its seeded action spaces (sampling is outside the timed loop)."""
+    """MPE2 ``simple_spread_v4.parallel_env(N=3)`` (or ``_v3``) stepped with random valid
+    actions drawn up front from its seeded action spaces (sampling is outside the timed loop)."""
 
     def __init__(self, steps: int, seed: int = 0):
-        from mpe2 import simple_spread_v3
-
-        self.env = simple_spread_v3.parallel_env(N=3)
+        module = _simple_spread()
+        self.name = module.__name__.split(".")[-1]
+        self.env = module.parallel_env(N=3)
         self.env.reset(seed=seed)
         spaces = {a: self.env.action_space(a) for a in self.env.possible_agents}
         for j, space in enumerate(spaces.values()):
@@ -338,7 +355,9 @@ def _measure_api(
     done = sum(chunks)
     out: dict[str, Any] = {
         "ours": "mrta_env.parallel_env('deadline', env.step_mode='tick'), 10 robots, all-keep actions",
-        "reference": "mpe2 simple_spread_v3.parallel_env(N=3), random actions sampled up front",
+        "reference": f"mpe2 {mpe.name if mpe else 'simple_spread'}.parallel_env(N=3), random "
+        "actions sampled up front",
+        "mpe_module": mpe.name if mpe else None,
         "steps": done,
         "rounds": len(chunks),
         "ours_steps_per_s": done / t_ours,
@@ -373,10 +392,12 @@ _WORKER_ENVS: dict[tuple[int, int], Any] = {}
 
 
 def _run_episode(deadline: int, policy: str, seed: int, ticks: int) -> dict[str, Any]:
-    """One event-mode episode of ``deadline`` through the env API (``policy.act`` every step
-    until truncation). Envs are built once per (deadline, ticks) in each worker process."""
+    """One event-mode episode of ``deadline`` through the env API
+    (:func:`baselines.rollout.run_episode`). Envs are built once per (deadline, ticks) in each
+    worker process."""
     import baselines
     import mrta_env
+    from baselines.rollout import run_episode
 
     t0 = time.perf_counter()
     key = (deadline, ticks)
@@ -386,20 +407,19 @@ def _run_episode(deadline: int, policy: str, seed: int, ticks: int) -> dict[str,
             "deadline", **{"tasks.deadline": deadline, "world.ticks": ticks}
         )
         _WORKER_ENVS[key] = env
+    calls = [0]
+
+    def count(_env: Any) -> None:
+        calls[0] += 1
+
     pol = baselines.make("guerrero_oliver", interference=policy)
-    env.reset(seed=seed)
-    pol.reset(env)
-    steps = 0
-    while env.agents:
-        env.step(pol.act(env))
-        steps += 1
-    m = env.unwrapped.metrics()
+    m = run_episode(env, pol, seed, on_step=count)
     return {
         "deadline": deadline,
         "policy": policy,
         "seed": seed,
         "ticks": int(env.unwrapped.world.tick),
-        "steps": steps,
+        "steps": calls[0] - 1,  # on_step also runs once after the reset
         "seconds": time.perf_counter() - t0,
         "pid": os.getpid(),
         "tasks_finished": _finite(m.get("tasks_finished")),
@@ -435,14 +455,11 @@ def _measure_workload(
 ) -> dict[str, Any]:
     """Wall time of ``episodes`` of ``ticks`` ticks on a pool of ``workers`` processes, from
     starting the pool to the last result (process start-up and imports included)."""
+    from mrta_env.workers import START_METHOD, run_all
+
     t0 = time.perf_counter()
-    ctx = multiprocessing.get_context()  # the platform's default start method
-    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        futs = [pool.submit(_run_episode, d, p, s, ticks) for d, p, s in episodes]
-        results = [
-            f.result()
-            for f in _progress(cf.as_completed(futs), progress, "paper-1 §6 workload", len(futs))
-        ]
+    jobs = [(d, p, s, ticks) for d, p, s in episodes]
+    results = run_all(_run_episode, jobs, workers, progress=progress, desc="paper-1 §6 workload")
     wall = time.perf_counter() - t0
     results.sort(key=lambda r: (r["deadline"], r["policy"], r["seed"]))
     total_ticks = sum(r["ticks"] for r in results)
@@ -452,7 +469,7 @@ def _measure_workload(
         "ticks_per_episode": ticks,
         "total_ticks": total_ticks,
         "workers": workers,
-        "start_method": ctx.get_start_method(),
+        "start_method": START_METHOD,
         "wall_s": wall,
         "episode_s_sum": busy,
         "episode_s_mean": busy / len(results),
@@ -490,8 +507,12 @@ def bench_assignment(quick: bool = False, progress: bool = True) -> dict[str, An
 
     n = 200 if quick else AUCTION_N
     r = bench_auction(n=n, seed=0, repeat=3)
+    note = (
+        {"note": f"quick run: n = {n}, the target is stated for n = {AUCTION_N}"} if quick else {}
+    )
     return {
         **r,
+        **note,
         "target": AUCTION_TARGET,
         "meets_target": (bool(r["ratio"] <= AUCTION_TARGET) and r["same_cost"])
         if not quick
@@ -528,12 +549,34 @@ def run_benchmarks(quick: bool = False, progress: bool = True) -> dict[str, Any]
     results: dict[str, Any] = {"quick": quick, "started": started, "machine": machine}
     for name, fn in steps:
         results[name] = fn(quick=quick, progress=progress)
-    judged = [
-        results[k]["meets_target"] for k, _ in steps if results[k]["meets_target"] is not None
-    ]
-    results["meets_all_targets"] = bool(all(judged))
+    results["meets_all_targets"], results["skipped"] = overall([k for k, _ in steps], results)
     results["seconds"] = time.perf_counter() - t0
     return results
+
+
+def overall(names: Sequence[str], results: dict[str, Any]) -> tuple[bool | None, dict[str, str]]:
+    """``(meets_all_targets, skipped)`` over the items ``names`` of ``results``: ``skipped``
+    maps each item whose target was not judged to why; a skipped target is never met, so the
+    verdict is ``False`` if a judged target was missed, ``None`` if some were skipped, else
+    ``True``."""
+    judged = [results[k]["meets_target"] for k in names if results[k]["meets_target"] is not None]
+    skipped = {
+        k: str(results[k].get("note") or "not judged")
+        for k in names
+        if results[k]["meets_target"] is None
+    }
+    if not all(judged):
+        return False, skipped
+    return (None if skipped else True), skipped
+
+
+#: how the report names each item
+ITEM_NAMES = {
+    "world": "world vs physics floor",
+    "api": "PettingZoo API vs MPE2",
+    "workload": "paper-1 §6 workload",
+    "assignment": "Bertsekas auction vs scipy",
+}
 
 
 def _fmt(x: float | None, digits: int = 0) -> str:
@@ -565,7 +608,7 @@ def format_report(results: dict[str, Any]) -> str:
     api = results.get("api")
     if api:
         ref = (
-            f"MPE2 simple_spread N=3 {_fmt(api['mpe_steps_per_s'])}"
+            f"MPE2 {api.get('mpe_module') or 'simple_spread'} N=3 {_fmt(api['mpe_steps_per_s'])}"
             if api.get("mpe_steps_per_s") is not None
             else "MPE2 not installed"
         )
@@ -614,5 +657,17 @@ def format_report(results: dict[str, Any]) -> str:
             + "."
         )
     if "meets_all_targets" in results:
-        out += ["", f"All targets met: {_yes(results['meets_all_targets'])}."]
+        skipped = results.get("skipped") or {}
+        if results["meets_all_targets"] is None:
+            verdict = "not judged: some targets were skipped (below), none judged was missed"
+        else:
+            verdict = _yes(results["meets_all_targets"])
+        out += ["", f"All targets met: {verdict}."]
+        if skipped:
+            out += [
+                "",
+                "Skipped targets (not counted as met): "
+                + "; ".join(f"{ITEM_NAMES.get(k, k)} ({why})" for k, why in skipped.items())
+                + ".",
+            ]
     return "\n".join(out) + "\n"

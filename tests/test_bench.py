@@ -65,3 +65,29 @@ def test_workload_grid_is_paper_1_section_6():
     assert {d for d, _, _ in episodes} == {900, 1200, 1500}
     quick, qticks = bench._workload_grid(quick=True)
     assert qticks == 5000 and len(quick) == 4
+
+
+def test_a_skipped_target_is_never_met():
+    met = {"meets_target": True}
+    missing = {"meets_target": None, "note": "mpe2 is not installed"}
+    names = ["world", "api"]
+    assert bench.overall(names, {"world": met, "api": met}) == (True, {})
+    verdict, skipped = bench.overall(names, {"world": met, "api": missing})
+    assert verdict is None and skipped == {"api": "mpe2 is not installed"}
+    assert bench.overall(names, {"world": {"meets_target": False}, "api": missing})[0] is False
+    report = bench.format_report(
+        {"meets_all_targets": verdict, "skipped": skipped, "api": None, "world": None}
+    )
+    assert "All targets met: yes" not in report
+    assert "Skipped targets (not counted as met): PettingZoo API vs MPE2" in report
+    assert "mpe2 is not installed" in report
+
+
+def test_mpe2_reference_is_found_under_either_name():
+    mpe2 = pytest.importorskip("mpe2")
+    module = bench._simple_spread()
+    assert module.__name__ in bench.MPE_MODULES
+    assert hasattr(mpe2, module.__name__.split(".")[-1])
+    api = bench._measure_api(steps=20, rounds=1, warmup=2)
+    assert api["mpe_module"] == module.__name__.split(".")[-1]
+    assert isinstance(api["meets_target"], bool)
