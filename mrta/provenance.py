@@ -178,7 +178,9 @@ def check_resume(folder: Path, exp: ExperimentConfig, record: dict[str, Any]) ->
     now_id = record["experiment"]
     diffs = _diff(then_id, now_id) or _diff(settings_id, now_id)
     if diffs:
-        raise _refuse(folder, "its results were run with other settings (" + "; ".join(diffs[:5]) + ")")
+        raise _refuse(
+            folder, "its results were run with other settings (" + "; ".join(diffs[:5]) + ")"
+        )
     diffs = _diff(then_scenario, record["scenario"])
     if diffs:
         more = f"; and {len(diffs) - 5} more" if len(diffs) > 5 else ""

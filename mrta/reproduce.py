@@ -480,7 +480,6 @@ def _team_size_diagnostic(df) -> list[Claim]:
     return out
 
 
-
 def _teams(df) -> Any:
     from mrta.compare import PAPER2_TEAMS
 

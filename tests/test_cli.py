@@ -17,6 +17,7 @@ from typer.testing import CliRunner
 
 import baselines
 from mrta import cli
+from mrta.app import parse_sets
 from mrta.cli import app
 from mrta_env.config import preset_names
 
@@ -292,7 +293,7 @@ def test_help_lists_the_commands(runner):
 
 
 def test_parse_sets_reads_yaml_values():
-    got = cli._parse_sets(["a.b=3", "c=[1, 2]", "d={mode: ring, distance: 5}", "e=null", "f = x=y"])
+    got = parse_sets(["a.b=3", "c=[1, 2]", "d={mode: ring, distance: 5}", "e=null", "f = x=y"])
     assert got == {
         "a.b": 3,
         "c": [1, 2],

@@ -1,0 +1,5 @@
+"""``python -m mrta``: the ``mrta`` command."""
+
+from mrta.cli import main
+
+main()
