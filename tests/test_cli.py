@@ -16,7 +16,6 @@ import pytest
 from typer.testing import CliRunner
 
 import baselines
-from mrta import cli
 from mrta.app import parse_sets
 from mrta.cli import app
 from mrta_env.config import preset_names
