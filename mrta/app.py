@@ -29,7 +29,9 @@ __all__ = [
     "parse_int_list",
     "parse_float_list",
     "jsonable",
+    "in_range",
     "SEED_MAX",
+    "SEED_RANGE",
 ]
 
 app = typer.Typer(
@@ -42,6 +44,8 @@ out_console = Console()
 
 #: the largest seed accepted on the command line (seeds are 0 .. 2**63 - 1)
 SEED_MAX = 2**63 - 1
+#: the callback of every ``--seed`` option
+SEED_RANGE_TEXT = "2**63 - 1"
 
 
 class UsageFailure(Exception):
@@ -74,6 +78,23 @@ def user_errors(output: str | None = None) -> Iterator[None]:
         if output and path and path not in output:
             label = f"{output} ({path})"
         fail(f"{label}: {exc.strerror or exc}")
+
+
+def in_range(low: int, high: int, shown_high: str | None = None) -> Any:
+    """A Typer option callback refusing an integer outside ``low..high``, naming the value and
+    the range (``typer.Option(callback=in_range(0, SEED_MAX))``; ``None`` passes)."""
+
+    def check(value: int | None) -> int | None:
+        if value is not None and not low <= value <= high:
+            raise typer.BadParameter(
+                f"{value} is out of range; allowed: {low} .. {shown_high or high}"
+            )
+        return value
+
+    return check
+
+
+SEED_RANGE = in_range(0, SEED_MAX, SEED_RANGE_TEXT)
 
 
 def parse_sets(sets: list[str]) -> dict[str, Any]:

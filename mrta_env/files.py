@@ -220,10 +220,10 @@ def check_output_path(
         raise ValueError(f"kind={kind!r}; allowed: file, folder")
     path = Path(path)
     if kind == "file":
-        if suffixes and path.suffix.lower() not in suffixes:
-            raise OutputError(f"{what} {path}: the file must end in {' or '.join(suffixes)}")
         if path.is_dir():
             raise OutputError(f"{what} {path}: is a folder; give a file name (e.g. {path}/name)")
+        if suffixes and path.suffix.lower() not in suffixes:
+            raise OutputError(f"{what} {path}: the file must end in {' or '.join(suffixes)}")
         if path.exists() and not path.is_file():
             raise OutputError(f"{what} {path}: exists and is not a regular file")
         _writable_folder(_nearest_existing(path.parent), what, path)

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from mrta.app import app, out_console, parse_float_list, parse_int_list, user_errors
+from mrta.app import app, in_range, out_console, parse_float_list, parse_int_list, user_errors
 from mrta_env.files import check_output_path
 
 __all__ = ["fit_interference_cmd", "MAX_ROBOTS", "MAX_DISTANCE"]
@@ -31,9 +31,9 @@ def fit_interference_cmd(
     ] = "138,184,247,282,329,359,399",
     seeds: Annotated[str, typer.Option(help="Episode seeds, e.g. 0-2.")] = "0-2",
     ticks: Annotated[
-        int, typer.Option(help="Episode length (paper 1: 40000).", min=1, max=MAX_TICKS)
+        int, typer.Option(help="Episode length (paper 1: 40000).", callback=in_range(1, MAX_TICKS))
     ] = 40000,
-    workers: Annotated[int, typer.Option(help="Worker processes.", min=1, max=1024)] = 2,
+    workers: Annotated[int, typer.Option(help="Worker processes.", callback=in_range(1, 1024))] = 2,
     figures_dir: Annotated[
         Path | None, typer.Option(help="Write the Fig. 2-4 analogues here.")
     ] = None,

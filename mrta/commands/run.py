@@ -11,7 +11,7 @@ from typing import Annotated, Any
 import typer
 from rich.table import Table
 
-from mrta.app import SEED_MAX, app, jsonable, out_console, parse_sets, user_errors
+from mrta.app import SEED_RANGE, app, jsonable, out_console, parse_sets, user_errors
 from mrta_env.files import atomic_write, check_output_path
 
 __all__ = ["run", "run_and_render"]
@@ -88,7 +88,7 @@ def run(
         str, typer.Option("--policy", "-p", help="NAME[:k=v,...]; see `mrta policies`.")
     ] = "greedy_nearest",
     seed: Annotated[
-        int, typer.Option(help="Episode seed (fixes the whole episode).", min=0, max=SEED_MAX)
+        int, typer.Option(help="Episode seed (fixes the whole episode).", callback=SEED_RANGE)
     ] = 0,
     set_: Annotated[
         list[str] | None,

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from mrta.app import app, fail, out_console, parse_sets, user_errors
+from mrta.app import app, fail, in_range, out_console, parse_sets, user_errors
 from mrta_env.files import check_output_path
 
 __all__ = ["compare", "reproduce"]
@@ -20,7 +20,9 @@ def compare(
         str, typer.Argument(help="Experiment name (configs/experiments/) or YAML file.")
     ],
     out: Annotated[Path | None, typer.Option(help="Output folder (default runs/NAME).")] = None,
-    workers: Annotated[int, typer.Option(help="Episodes run at once.", min=1, max=1024)] = 2,
+    workers: Annotated[
+        int, typer.Option(help="Episodes run at once.", callback=in_range(1, 1024))
+    ] = 2,
     backend: Annotated[
         str, typer.Option(help="local (process pool) or ray (RAY_ADDRESS for a cluster).")
     ] = "local",
@@ -59,7 +61,9 @@ def reproduce(
         bool, typer.Option(help="Fewer seeds, ticks and points: minutes, indicative only.")
     ] = False,
     out: Annotated[Path, typer.Option(help="Output folder.")] = Path("runs/reproduce"),
-    workers: Annotated[int, typer.Option(help="Episodes run at once.", min=1, max=1024)] = 2,
+    workers: Annotated[
+        int, typer.Option(help="Episodes run at once.", callback=in_range(1, 1024))
+    ] = 2,
     progress: Annotated[bool, typer.Option(help="Show progress bars.")] = True,
 ) -> None:
     """Run a paper's experiments and write OUT/REPORT.md with our numbers beside the paper's."""
