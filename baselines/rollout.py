@@ -71,7 +71,9 @@ def run_episode(
             env, render_mode=render_mode, max_cycles=max_cycles, **dict(overrides or {})
         )
     elif overrides or render_mode is not None or max_cycles is not None:
-        raise ValueError("overrides, render_mode and max_cycles apply only to a scenario, not an env")
+        raise ValueError(
+            "overrides, render_mode and max_cycles apply only to a scenario, not an env"
+        )
     try:
         env.reset(seed=int(seed))
         policy.reset(env)
