@@ -441,7 +441,7 @@ def test_bad_arguments_exit_2_before_running(tmp_path, monkeypatch, args, words)
     def must_not_run(*a, **k):
         raise AssertionError("the work started")
 
-    monkeypatch.setattr(learning.interference, "measure", must_not_run)
+    monkeypatch.setattr(learning.interference, "fit_interference", must_not_run)
     monkeypatch.setattr(mrta.compare, "compare", must_not_run)
     monkeypatch.setattr(mrta.reproduce, "reproduce", must_not_run)
     monkeypatch.setattr(mrta_env.MRTAParallelEnv, "reset", must_not_run)
