@@ -5,24 +5,23 @@ Every bad input (scenario file, override, policy, argument, output path) ends wi
 on stderr and exit code 2; nothing is written half-way (:mod:`mrta_env.files`). The app and
 the shared error handling live in :mod:`mrta.app`; each command in a module of
 :mod:`mrta.commands`, registered by importing it here. A new command is a new module there
-and one name on the import line below.
+and one name in :data:`COMMANDS`.
 """
 
 from __future__ import annotations
 
+import importlib
 import sys
 
 from mrta.app import UsageFailure, app, err_console
-from mrta.commands import (  # noqa: F401  (each module registers its commands on `app`)
-    bench,
-    calibrate,
-    fit,
-    listing,
-    run,
-    sweeps,
-)
 
-__all__ = ["app", "main"]
+#: the modules of mrta.commands, in the order `mrta --help` lists their commands; importing one
+#: registers its commands on `app`
+COMMANDS = ("run", "listing", "sweeps", "fit", "calibrate", "bench")
+for _name in COMMANDS:
+    importlib.import_module(f"mrta.commands.{_name}")
+
+__all__ = ["app", "main", "COMMANDS"]
 
 
 def main() -> None:

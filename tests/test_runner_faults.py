@@ -423,6 +423,9 @@ BAD_ARGUMENTS = [
     (["fit-interference", "--table", "DIR"], ["--table", "is a folder"]),
     (["fit-interference", "--figures-dir", "FILE"], ["--figures-dir", "not a folder"]),
     (["fit-interference", "--distances", "100000"], ["tasks.spawn.distance"]),
+    (["calibrate-world", "--out", "DIR"], ["--out", "is a folder"]),
+    (["calibrate-world", "--seeds", "0-99999999999"], ["--seeds", "too many values"]),
+    (["calibrate-world", "--trials", "0"], ["--trials", "0 is out of range"]),
     (["compare", "deadline_auction", "--out", "FILE"], ["--out", "not a folder"]),
     (["compare", "deadline_auction", "--workers", "0"], ["--workers"]),
     (["reproduce", "deadline", "--out", "FILE"], ["--out", "not a folder"]),
@@ -433,6 +436,7 @@ BAD_ARGUMENTS = [
     ("args", "words"), BAD_ARGUMENTS, ids=[" ".join(a) for a, _ in BAD_ARGUMENTS]
 )
 def test_bad_arguments_exit_2_before_running(tmp_path, monkeypatch, args, words):
+    import learning.calibrate
     import learning.interference
     import mrta.compare
     import mrta.reproduce
@@ -442,6 +446,7 @@ def test_bad_arguments_exit_2_before_running(tmp_path, monkeypatch, args, words)
         raise AssertionError("the work started")
 
     monkeypatch.setattr(learning.interference, "fit_interference", must_not_run)
+    monkeypatch.setattr(learning.calibrate, "calibrate_world", must_not_run)
     monkeypatch.setattr(mrta.compare, "compare", must_not_run)
     monkeypatch.setattr(mrta.reproduce, "reproduce", must_not_run)
     monkeypatch.setattr(mrta_env.MRTAParallelEnv, "reset", must_not_run)
