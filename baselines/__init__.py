@@ -8,6 +8,24 @@ from baselines import (  # noqa: F401  (each module registers its policies)
     simple,
     threshold_priority,
 )
-from baselines.base import Policy, available, make, parse_policy_spec, preset_of, register
+from baselines.base import (
+    ENTRY_POINT_GROUP,
+    Policy,
+    available,
+    load_plugins,
+    make,
+    parse_policy_spec,
+    preset_of,
+    register,
+)
 
-__all__ = ["Policy", "available", "make", "parse_policy_spec", "preset_of", "register"]
+__all__ = [
+    "ENTRY_POINT_GROUP",
+    "Policy",
+    "available",
+    "load_plugins",
+    "make",
+    "parse_policy_spec",
+    "preset_of",
+    "register",
+]

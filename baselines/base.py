@@ -1,12 +1,34 @@
-"""The policy interface every baseline implements, and the registry behind ``baselines.make``."""
+"""The policy interface every baseline implements, and the registry behind ``baselines.make``.
+
+Policies register with :func:`register` (the baselines of this package) or, from any installed
+distribution, through the entry-point group ``mrta.policies``: an entry ``NAME = "module:Class"``
+(``Class`` a :class:`Policy` subclass) makes ``baselines.make(NAME)``, ``mrta run --policy NAME``,
+``mrta compare`` and ``mrta policies`` know it, e.g. in the plugin's ``pyproject.toml``::
+
+    [project.entry-points."mrta.policies"]
+    my_auction = "my_package.policy:MyAuction"
+"""
 
 from __future__ import annotations
 
 import inspect
+import warnings
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["Policy", "register", "make", "available", "parse_policy_spec", "preset_of"]
+__all__ = [
+    "ENTRY_POINT_GROUP",
+    "Policy",
+    "register",
+    "make",
+    "available",
+    "load_plugins",
+    "parse_policy_spec",
+    "preset_of",
+]
+
+#: the entry-point group through which other distributions register policies
+ENTRY_POINT_GROUP = "mrta.policies"
 
 
 class Policy:
@@ -28,6 +50,8 @@ class Policy:
 
 
 _REGISTRY: dict[str, Callable[..., Policy]] = {}
+_PLUGINS: dict[str, str] = {}  # name -> "module:attr" of the policies loaded from entry points
+_plugins_loaded = False
 
 
 def register(name: str) -> Callable[[type[Policy]], type[Policy]]:
@@ -41,13 +65,47 @@ def register(name: str) -> Callable[[type[Policy]], type[Policy]]:
     return deco
 
 
+def load_plugins(refresh: bool = False) -> dict[str, str]:
+    """Register the policies of the ``mrta.policies`` entry points (once; again with
+    ``refresh``); return ``{name: "module:attr"}`` of those loaded. A plugin that fails to
+    import, is not a :class:`Policy` subclass or takes a built-in name is skipped with a
+    warning naming it."""
+    global _plugins_loaded
+    if _plugins_loaded and not refresh:
+        return dict(_PLUGINS)
+    _plugins_loaded = True
+    from importlib.metadata import entry_points
+
+    for ep in entry_points(group=ENTRY_POINT_GROUP):
+        if _PLUGINS.get(ep.name) == ep.value:
+            continue  # already loaded (or the same entry seen twice in the installed metadata)
+        where = f"policy plugin {ep.name!r} ({ep.value}, entry point group {ENTRY_POINT_GROUP!r})"
+        if ep.name in _REGISTRY:
+            warnings.warn(f"{where} ignored: the name is taken by a built-in policy", stacklevel=2)
+            continue
+        try:
+            obj = ep.load()
+        except Exception as exc:  # a broken plugin must not take the baselines down with it
+            warnings.warn(f"{where} could not be loaded: {type(exc).__name__}: {exc}", stacklevel=2)
+            continue
+        if not (isinstance(obj, type) and issubclass(obj, Policy)):
+            warnings.warn(f"{where} ignored: {obj!r} is not a Policy subclass", stacklevel=2)
+            continue
+        obj.name = ep.name
+        _REGISTRY[ep.name] = obj
+        _PLUGINS[ep.name] = ep.value
+    return dict(_PLUGINS)
+
+
 def preset_of(name: str) -> str:
     """The preset a registered policy was written for."""
+    load_plugins()
     return _REGISTRY[name].preset
 
 
 def available() -> dict[str, dict[str, Any]]:
-    """Every registered name with its parameters and their defaults."""
+    """Every registered name (plugins included) with its parameters and their defaults."""
+    load_plugins()
     out = {}
     for name, cls in sorted(_REGISTRY.items()):
         sig = inspect.signature(cls.__init__)
@@ -62,6 +120,7 @@ def available() -> dict[str, dict[str, Any]]:
 def make(name: str, **params: Any) -> Policy:
     """Build the registered policy ``name`` with ``params``; unknown names or parameters raise
     ``ValueError`` listing what exists."""
+    load_plugins()
     if name not in _REGISTRY:
         raise ValueError(f"unknown policy {name!r}; available: {', '.join(sorted(_REGISTRY))}")
     allowed = available()[name]

@@ -26,12 +26,14 @@ eq. 1-4), and may add leader-to-leader negotiation (paper 2 §3.2).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from baselines.base import Policy
+from mrta_env.actions import KEEP, release, serve
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
 __all__ = ["Group", "LeaderAuction"]
@@ -72,12 +74,30 @@ class LeaderAuction(Policy):
         self.groups: dict[int, Group] = {}
         self.group_of: dict[int, int] = {}
         self.stats = ProtocolStats()
+        self._bids = np.zeros((0, 0))
 
     # ------------------------------------------------------------------ subclass hooks
 
-    def bid(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
-        """The value ``robot`` sends when ``task``'s leader auctions."""
+    def work_capacity(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
+        """What ``robot`` would contribute to ``task``'s group: the quantity the stop rule, the
+        admission rule, aggregation and negotiation add up (paper 1 eq. 2, paper 2 §4)."""
         raise NotImplementedError
+
+    def bid(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
+        """The value ``robot`` sends when ``task``'s leader auctions: it only *ranks* the
+        candidates (elections and auctions); default: the robot's work capacity, as in the
+        papers. A learned utility replaces it without touching the stop rule."""
+        return self.work_capacity(robot, task, snap)
+
+    def bid_matrix(self, robots: Sequence[RobotView], snap: Snapshot) -> np.ndarray:
+        """Every bid of one decision at once: ``(len(robots), K)``, row ``i`` = the bids of
+        ``robots[i]`` for every task slot. Called once per :meth:`act` with the free robots (so
+        a network answers one call per decision); default: :meth:`bid` per pair."""
+        out = np.empty((len(robots), len(snap.tasks)))
+        for i, r in enumerate(robots):
+            for t in snap.tasks:
+                out[i, t.slot] = self.bid(r, t, snap)
+        return out
 
     def satisfied(self, members: list[int], task: TaskView, snap: Snapshot) -> bool:
         """Whether a group of ``members`` meets its stop rule for ``task``."""
@@ -107,11 +127,17 @@ class LeaderAuction(Policy):
                 return g.leader
         return None
 
-    def act(self, env: Any) -> dict[str, int]:
+    def act(self, env: Any, bids: np.ndarray | None = None) -> dict[str, int]:
+        """One decision: elections, auction rounds, negotiation, aggregation; the env actions.
+
+        ``bids``, if given, is an ``(n_robots, K)`` array of every robot's bid for every task
+        slot, used instead of :meth:`bid_matrix` (rows of robots already in a group are not
+        read); the stop and admission rules still use :meth:`work_capacity`."""
         snap = env.unwrapped.snapshot()
         self._sync(snap)
         if self.segregation:
             self._segregate(snap)
+        self._set_bids(snap, bids)
         self._elect(snap)
         self._auction(snap)
         self.negotiate(snap)
@@ -126,6 +152,32 @@ class LeaderAuction(Policy):
         return self._actions(env, snap)
 
     # ------------------------------------------------------------------ steps
+
+    def _set_bids(self, snap: Snapshot, bids: np.ndarray | None) -> None:
+        """The bids of this decision: one :meth:`bid_matrix` call for the free robots (a robot
+        is only asked while it is free, i.e. in elections and auctions), or the given array."""
+        n, K = len(snap.robots), len(snap.tasks)
+        if bids is not None:
+            table = np.asarray(bids, dtype=float)
+            if table.shape != (n, K):
+                raise ValueError(f"bids has shape {table.shape}; expected (n_robots, K) = {(n, K)}")
+        else:
+            free = self._free(snap)
+            table = np.full((n, K), np.nan)
+            if free:
+                rows = np.asarray(self.bid_matrix(free, snap), dtype=float)
+                if rows.shape != (len(free), K):
+                    raise ValueError(
+                        f"{type(self).__name__}.bid_matrix returned shape {rows.shape} for "
+                        f"{len(free)} robots and {K} task slots; expected {(len(free), K)}"
+                    )
+                table[[r.index for r in free]] = rows
+        if not np.isfinite(table[[r.index for r in self._free(snap)]]).all():
+            raise ValueError("bids must be finite numbers for every free robot and task slot")
+        self._bids = table
+
+    def _bid(self, robot: RobotView, task: TaskView) -> float:
+        return float(self._bids[robot.index, task.slot])
 
     def _open(self, task: TaskView) -> bool:
         return task.active and task.remaining > 0
@@ -178,7 +230,7 @@ class LeaderAuction(Policy):
                 # "it will be assigned to the 'best' robot" (paper 2 §3.1)
                 best = min(
                     cands,
-                    key=lambda r: (-self.bid(r, task, snap), self._task_dist(r, task), r.index),
+                    key=lambda r: (-self._bid(r, task), self._task_dist(r, task), r.index),
                 )
                 self.groups[task.uid] = Group(task.uid, slot, best.index, [best.index], snap.tick)
                 self.group_of[best.index] = task.uid
@@ -214,7 +266,7 @@ class LeaderAuction(Policy):
                 self.stats.auctions += 1
                 self.stats.messages += 1 + len(bidders)
                 bids = sorted(
-                    ((self.bid(r, task, snap), r) for r in bidders),
+                    ((self._bid(r, task), r) for r in bidders),
                     key=lambda br: (-br[0], self._task_dist(br[1], task), br[1].index),
                 )
                 tentative = list(g.members)
@@ -286,7 +338,7 @@ class LeaderAuction(Policy):
             current = snap.robots[i].assignment
             if uid is not None:
                 slot = self.groups[uid].slot
-                actions[agent] = 0 if current == slot else slot + 1
+                actions[agent] = KEEP if current == slot else serve(slot)
             else:
-                actions[agent] = 0 if current is None else K + 1
+                actions[agent] = KEEP if current is None else release(K)
         return actions

@@ -113,6 +113,7 @@ from scipy.sparse.csgraph import connected_components
 
 from baselines.assignment import auction, distributed_auction
 from baselines.base import Policy, register
+from mrta_env.actions import KEEP, release, serve
 
 __all__ = ["DynamicAllocation", "Lexicographic", "FCFS", "BertsekasDynamic", "ETA_SLACK"]
 
@@ -246,11 +247,11 @@ class DynamicAllocation(Policy):
             i = env.unwrapped.agent_index[agent]
             t, cur = int(target[i]), int(assign[i])
             if t == cur:
-                actions[agent] = 0  # keep
+                actions[agent] = KEEP
             elif t >= 0:
-                actions[agent] = t + 1  # serve slot t
+                actions[agent] = serve(t)
             else:
-                actions[agent] = K + 1  # release: no task for this robot in its component
+                actions[agent] = release(K)  # no task for this robot in its component
         self._target = target
         return actions
 

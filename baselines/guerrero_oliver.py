@@ -3,10 +3,12 @@ the physical-interference term in the group utility.
 
 Leaders and auction rounds are those of :mod:`baselines.coalition`. Here:
 
-* a robot bids its work capacity, paper 1 eq. 2: ``C_i V_i / (2 (C_i V_i + d))`` with ``d``
-  the distance it drives between loading at the object and unloading at the depot (the
-  centre-to-centre distance less where it stops at each end: ``Snapshot.driven_distance``;
-  the paper's ``d`` is "the distance between object and delivery point" for point robots);
+* a robot's work capacity is paper 1 eq. 2 (:meth:`GuerreroOliver.work_capacity`), and by
+  default it bids it (:meth:`LeaderAuction.bid`; a learned bid only changes the ranking):
+  ``C_i V_i / (2 (C_i V_i + d))`` with ``d`` the distance it drives between loading at the
+  object and unloading at the depot (the centre-to-centre distance less where it stops at each
+  end: ``Snapshot.driven_distance``; the paper's ``d`` is "the distance between object and
+  delivery point" for point robots);
 * the leader adds the highest bids until the group can meet the deadline, eq. 1:
   ``DL_g = taskWorkLoad / groupCapacity <= DL`` (``taskWorkLoad`` = weight still at the
   object, "calculated by the leader"; no deadline: no such stop). ``DL`` is read two ways:
@@ -118,11 +120,9 @@ class GuerreroOliver(LeaderAuction):
 
     def work_capacity(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
         """Paper 1, eq. 2, charged on the distance the robot drives between loading and
-        unloading (:meth:`Snapshot.driven_distance`)."""
+        unloading (:meth:`Snapshot.driven_distance`). Robots bid it (paper 1 §2): the default
+        :meth:`LeaderAuction.bid`."""
         return work_capacity(robot.load_capacity, robot.speed, snap.driven_distance(robot, task))
-
-    def bid(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
-        return self.work_capacity(robot, task, snap)  # paper 1 §2: robots bid their work capacity
 
     def group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         """groupCapacity of ``members`` for ``task`` (paper 1, eq. 3 / eq. 7)."""

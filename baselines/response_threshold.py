@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from baselines.base import Policy, register
+from mrta_env.actions import KEEP, release, serve
 
 __all__ = ["ResponseThreshold", "response_probability"]
 
@@ -80,14 +81,14 @@ class ResponseThreshold(Policy):
             r = snap.robots[i]
             if r.assignment is not None:
                 quit_ = self.quit_prob > 0 and self.rng.random() < self.quit_prob
-                actions[agent] = K + 1 if quit_ else 0
+                actions[agent] = release(K) if quit_ else KEEP
                 continue
-            choice = 0
+            choice = KEEP
             known = [t for t in open_ if snap.known[i, t.slot]]
             for t in sorted(known, key=lambda t: (-self.stimulus[t.uid], t.slot)):
                 p = response_probability(self.stimulus[t.uid], self.threshold, self.steepness)
                 if self.rng.random() < p:
-                    choice = t.slot + 1
+                    choice = serve(t.slot)
                     break
             actions[agent] = choice
         return actions

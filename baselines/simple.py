@@ -7,13 +7,9 @@ from typing import Any
 import numpy as np
 
 from baselines.base import Policy, register
+from mrta_env.actions import KEEP, serve
 
 __all__ = ["RandomPolicy", "GreedyNearest"]
-
-
-def _serve(slot: int) -> int:
-    """The env action that serves task ``slot`` (actions: 0 keep, 1..K serve, K+1 release)."""
-    return slot + 1
 
 
 @register("random")
@@ -38,9 +34,9 @@ class RandomPolicy(Policy):
             r = snap.robots[i]
             choices = np.flatnonzero(_servable(snap)[i])
             if (r.needs_decision or r.assignment is None) and len(choices):
-                actions[agent] = _serve(int(self.rng.choice(choices)))
+                actions[agent] = serve(int(self.rng.choice(choices)))
             else:
-                actions[agent] = 0
+                actions[agent] = KEEP
         return actions
 
 
@@ -62,9 +58,9 @@ class GreedyNearest(Policy):
             r = snap.robots[i]
             keep = r.assignment is not None and ok[i, r.assignment]
             if not keep and np.isfinite(d[i]).any():
-                actions[agent] = _serve(int(np.argmin(d[i])))
+                actions[agent] = serve(int(np.argmin(d[i])))
             else:
-                actions[agent] = 0
+                actions[agent] = KEEP
         return actions
 
 

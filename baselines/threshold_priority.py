@@ -72,11 +72,11 @@ class ThresholdPriority(LeaderAuction):
         self.preemption = preemption
         self.overhead = overhead
 
-    def bid(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
-        return float(robot.load_capacity)  # paper 2: workCapacity = load capacity
+    def work_capacity(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
+        return float(robot.load_capacity)  # paper 2 §4: workCapacity = load capacity (the bid)
 
     def th_g(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
-        caps = [snap.robots[m].load_capacity for m in members]
+        caps = [self.work_capacity(snap.robots[m], task, snap) for m in members]
         return group_threshold(task.priority, task.remaining, caps)
 
     def satisfied(self, members: list[int], task: TaskView, snap: Snapshot) -> bool:
@@ -125,7 +125,7 @@ class ThresholdPriority(LeaderAuction):
                         # robot's group if this robot is selected" -- g2 is the robot's own
                         # (giving) group here; eq. 4 below is symmetric in g1 and g2, so the
                         # paper's other naming ("g2 the requesting group") changes nothing there
-                        b = self.bid(r, t1, snap) * e2_new
+                        b = self.work_capacity(r, t1, snap) * e2_new
                         self.stats.messages += 1
                         e1_new = e1_new_cache.setdefault(
                             r.load_capacity, self.energy(g1.members + [robot], t1, snap)

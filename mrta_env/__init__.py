@@ -5,6 +5,7 @@
 >>> obs, infos = env.reset(seed=0)
 """
 
+from mrta_env import actions  # noqa: F401  (KEEP, serve(slot), release(K))
 from mrta_env.config import (
     ConfigError,
     ScenarioConfig,
