@@ -416,6 +416,13 @@ class MRTAParallelEnv(ParallelEnv):
             raise RuntimeError("snapshot() called before reset()")
         return take_snapshot(self.world)
 
+    def observe(self) -> dict[str, Any]:
+        """The observations of the live agents now: what the last ``reset``/``step`` returned
+        (for policies that act on observations through the ``act(env)`` interface)."""
+        if self.world is None:
+            raise RuntimeError("observe() called before reset()")
+        return self._observations()
+
     def metrics(self) -> dict[str, float]:
         """The episode's metrics so far (see :func:`mrta_env.records.episode_metrics`)."""
         if self.world is None:
