@@ -155,11 +155,15 @@ class BidEnv(ParallelEnv):
         return self._act_space
 
     def _observations(self, base_obs: dict[str, Any]) -> dict[str, np.ndarray]:
-        if not self.base.agents:
+        """One observation per agent of ``base_obs`` (the last step's too: they are the
+        terminal observations a learner bootstraps from)."""
+        if not base_obs:
             return {}
-        rows = np.stack([self._base_vector(base_obs[a]) for a in self.possible_agents])
+        rows = np.zeros((self.n, self.base_dim), np.float32)
+        for a, o in base_obs.items():
+            rows[self.agent_index[a]] = self._base_vector(o)
         obs = bid_observations(rows, self.auction, self.base.snapshot())
-        return {a: obs[self.agent_index[a]] for a in self.base.agents}
+        return {a: obs[self.agent_index[a]] for a in base_obs}
 
     def _base_vector(self, o: Any) -> np.ndarray:
         v = o["observation"] if isinstance(o, dict) else o

@@ -1,4 +1,4 @@
-"""The ``mrta`` command line: run an episode, list presets and policies, benchmark.
+"""The ``mrta`` command line: run an episode, list presets and policies, compare, train, benchmark.
 
 Every bad input (scenario file, override, policy, argument) ends with one message on stderr and
 exit code 2; nothing is written half-way (files are written to a temporary name and renamed).
@@ -340,6 +340,103 @@ def calibrate_world_cmd(
         f"wrote {out}: RMS gap to Table 1 {result.rms_gap:.4f} after {result.trials} trials",
         highlight=False,
     )
+
+
+def _parse_params(items: list[str], option: str) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for item in items:
+        key, eq, value = item.partition("=")
+        if not eq or not key.strip():
+            raise UsageFailure(f"{option} {item!r}: expected KEY=VALUE")
+        try:
+            out[key.strip()] = yaml.safe_load(value)
+        except yaml.YAMLError:
+            raise UsageFailure(f"{option} {item!r}: the value is not valid YAML") from None
+    return out
+
+
+@app.command()
+def train(
+    scenario: Annotated[str, typer.Argument(help="Preset name (see `mrta presets`) or YAML file.")],
+    mode: Annotated[
+        str, typer.Option(help="task (choose a task per robot) or bid (bid in paper 1's auction).")
+    ] = "task",
+    algo: Annotated[
+        str | None,
+        typer.Option(
+            help="ppo or maskable_ppo (task mode only); default: maskable_ppo for "
+            "task, ppo for bid."
+        ),
+    ] = None,  # fmt: skip
+    timesteps: Annotated[int, typer.Option(help="Agent steps in total.", min=1)] = 100_000,
+    seed: Annotated[int, typer.Option(help="Seed of the network and of training.", min=0)] = 0,
+    out: Annotated[
+        Path | None, typer.Option(help="Output folder (default runs/train/SCENARIO_MODE).")
+    ] = None,
+    envs: Annotated[int, typer.Option(help="Env copies (worker processes when > 1).", min=1)] = 1,
+    set_: Annotated[
+        list[str] | None,
+        typer.Option("--set", "-s", help="Dotted override KEY=VALUE (YAML value); repeatable."),
+    ] = None,
+    auction: Annotated[
+        list[str] | None,
+        typer.Option(help="guerrero_oliver parameter of the bid env KEY=VALUE; repeatable."),
+    ] = None,
+    hp: Annotated[
+        list[str] | None,
+        typer.Option(help="SB3 algorithm argument KEY=VALUE (n_steps, gamma, ...); repeatable."),
+    ] = None,
+    resume: Annotated[bool, typer.Option(help="Continue from the last checkpoint in OUT.")] = False,
+    checkpoint_every: Annotated[
+        int | None, typer.Option(help="Agent steps between checkpoints.", min=1)
+    ] = None,
+    eval_seeds: Annotated[
+        int, typer.Option(help="Held-out evaluation episodes per policy (0: none).", min=0)
+    ] = 10,
+    workers: Annotated[int, typer.Option(help="Evaluation episodes run at once.", min=1)] = 2,
+    progress: Annotated[bool, typer.Option(help="Show progress bars.")] = True,
+) -> None:
+    """Train a parameter-shared PPO policy; write OUT/model.zip, OUT/config.yaml, checkpoints,
+    TensorBoard logs, and an evaluation against every baseline on held-out seeds (OUT/eval)."""
+    import shlex
+
+    from learning.train import evaluation_experiment
+    from learning.train import train as run_train
+    from mrta.compare import CompareError
+    from mrta.compare import compare as run_compare
+    from mrta_env.config import ConfigError
+
+    algo = algo or ("maskable_ppo" if mode == "task" else "ppo")
+    out_dir = out if out is not None else Path("runs") / "train" / f"{Path(scenario).stem}_{mode}"
+    try:
+        result = run_train(
+            scenario, mode=mode, algo=algo, timesteps=timesteps, seed=seed, out=out_dir,
+            envs=envs, overrides=_parse_sets(set_ or []), resume=resume,
+            auction=_parse_params(auction or [], "--auction"),
+            hyperparams=_parse_params(hp or [], "--hp"), checkpoint_every=checkpoint_every,
+            progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
+        )  # fmt: skip
+    except (ConfigError, UsageFailure, ValueError, TypeError) as exc:
+        _fail(str(exc))
+    out_console.print(
+        f"wrote {result.model_path} ({result.num_timesteps} agent steps, "
+        f"{result.env_steps_per_s:.0f} env steps/s) and {out_dir / 'config.yaml'}",
+        highlight=False,
+    )
+    if eval_seeds == 0:
+        return
+    from mrta.compare import SUMMARY_FILE
+
+    eval_dir = out_dir / "eval"
+    try:
+        run_compare(
+            evaluation_experiment(out_dir, eval_seeds), eval_dir, workers=workers,
+            progress=progress, resume=resume,
+        )  # fmt: skip
+    except (ConfigError, CompareError, ValueError) as exc:
+        _fail(str(exc))
+    print((eval_dir / SUMMARY_FILE).read_text())
+    out_console.print(f"wrote {eval_dir}/results.csv and summary.md", highlight=False)
 
 
 @app.command()

@@ -1,0 +1,440 @@
+"""Parameter-shared PPO on the task-choice env or the bid env (``mrta train``).
+
+One network acts for every robot (each robot is one slot of the vector env, see
+:mod:`learning.vec_env`): Stable-Baselines3's ``PPO`` in both modes, or sb3-contrib's
+``MaskablePPO`` in task mode with the masks of :class:`learning.task_env.TaskChoiceEnv`.
+
+``train(...)`` writes into ``out``:
+
+``run.yaml``
+    The settings of the run, written first; ``resume`` refuses other settings.
+``checkpoints/step_<N>.zip``
+    Every ``checkpoint_every`` agent steps and at the end (the last three are kept); each is a
+    whole SB3 model (weights, optimizer state, step counter). ``resume=True`` continues from
+    the last one up to ``timesteps`` (the env restarts at a fresh episode; the random streams
+    are not those of an uninterrupted run).
+``tb/``
+    TensorBoard logs (``tensorboard --logdir out/tb``); a resumed run continues its curve.
+``model.zip``
+    The final model, with its shape (mode, K, robots, observation size, actions) and the
+    auction's parameters stored inside (``mrta.json``): the ``learned`` policy reads them.
+``config.yaml``
+    The exact command, the scenario (name and every resolved value), seed, settings, package
+    versions, wall time and throughput.
+
+Timesteps are *agent* steps, SB3's count: one env step of n robots is n timesteps. Training
+episodes are seeded ``seed, seed + 1, ...`` (one per env copy) at the start and continue the
+env's random stream afterwards; :data:`EVAL_SEED_BASE` keeps the held-out evaluation seeds
+apart from them.
+"""
+
+from __future__ import annotations
+
+import copy
+import functools
+import json
+import platform
+import shlex
+import sys
+import time
+import zipfile
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+import baselines
+from mrta_env.config import load_scenario
+from mrta_env.files import atomic_write, atomic_write_text
+
+__all__ = [
+    "MODES",
+    "ALGOS",
+    "EVAL_SEED_BASE",
+    "TrainResult",
+    "train",
+    "make_env",
+    "model_shape",
+    "read_model_meta",
+    "check_shape",
+    "evaluation_experiment",
+    "last_checkpoint",
+]
+
+MODES = ("bid", "task")
+ALGOS = ("ppo", "maskable_ppo")
+MODEL_FILE = "model.zip"
+CONFIG_FILE = "config.yaml"
+RUN_FILE = "run.yaml"
+CHECKPOINTS = "checkpoints"
+TB_DIR = "tb"
+META_NAME = "mrta.json"
+#: held-out evaluation seeds start here, far from the training seeds
+EVAL_SEED_BASE = 1_000_000
+KEEP_CHECKPOINTS = 3
+#: PPO settings used unless ``hyperparams`` says otherwise (per-slot rollout length)
+DEFAULT_HYPERPARAMS: dict[str, Any] = {"n_steps": 128, "batch_size": 256, "learning_rate": 3e-4}
+
+
+@dataclass
+class TrainResult:
+    """What :func:`train` made: the folder, the model file, its steps and throughput."""
+
+    out: Path
+    model_path: Path
+    num_timesteps: int
+    env_steps_per_s: float
+    wall_time_s: float
+    config: dict[str, Any] = field(repr=False)
+    model: Any = field(default=None, repr=False)
+
+
+# --------------------------------------------------------------------------- envs and shapes
+
+
+def make_env(
+    mode: str,
+    scenario: Any,
+    overrides: dict[str, Any] | None = None,
+    auction: dict[str, Any] | None = None,
+):
+    """The ParallelEnv a ``mode`` learner trains on (picklable as a ``functools.partial``)."""
+    if mode == "bid":
+        from learning.bid_env import BidEnv
+
+        return BidEnv(scenario, auction=auction, **(overrides or {}))
+    from learning.task_env import TaskChoiceEnv
+
+    return TaskChoiceEnv(scenario, **(overrides or {}))
+
+
+def model_shape(mode: str, env: Any) -> dict[str, Any]:
+    """The shape a model must match: mode, K, robot count, observation and action sizes."""
+    a = env.possible_agents[0]
+    space = env.action_space(a)
+    actions = int(space.n) if hasattr(space, "n") else int(space.shape[0])
+    return {
+        "mode": mode,
+        "K": int(env.K),
+        "robots": int(env.n),
+        "observation_size": int(env.observation_space(a).shape[0]),
+        "actions": actions,
+    }
+
+
+def _describe(shape: dict[str, Any]) -> str:
+    return (
+        f"mode={shape['mode']}, K={shape['K']} task slots, {shape['robots']} robots, "
+        f"observation size {shape['observation_size']}, {shape['actions']} actions"
+    )
+
+
+def read_model_meta(path: str | Path) -> dict[str, Any]:
+    """The metadata :func:`train` stored in a model file; ``ValueError`` if it is not one."""
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"path={str(path)!r}: no such model file (write one with `mrta train`)")
+    try:
+        with zipfile.ZipFile(path) as z:
+            meta = json.loads(z.read(META_NAME))
+    except (zipfile.BadZipFile, KeyError, ValueError, OSError) as exc:
+        why = (
+            "not a zip file" if isinstance(exc, zipfile.BadZipFile) else f"no readable {META_NAME}"
+        )
+        raise ValueError(
+            f"path={str(path)!r} is not a model written by `mrta train` ({why})"
+        ) from None
+    missing = [k for k in ("shape", "algo", "auction") if k not in meta]
+    if missing:
+        raise ValueError(f"path={str(path)!r}: its {META_NAME} lacks {', '.join(missing)}")
+    return meta
+
+
+def check_shape(
+    meta: dict[str, Any], shape: dict[str, Any], path: str | Path, any_team_size: bool = False
+) -> None:
+    """Refuse a model whose shape differs from ``shape``, naming both."""
+    keys = [k for k in ("mode", "K", "robots", "observation_size", "actions")]
+    if any_team_size:
+        keys.remove("robots")
+    trained = meta["shape"]
+    if any(trained.get(k) != shape[k] for k in keys):
+        raise ValueError(
+            f"model {str(path)!r} was trained for {_describe(trained)}; this scenario has "
+            f"{_describe(shape)}"
+        )
+
+
+# --------------------------------------------------------------------------- saving
+
+
+def _save(model: Any, path: Path, meta: dict[str, Any]) -> None:
+    """Write an SB3 model with ``meta`` inside, atomically."""
+
+    def write(tmp: str) -> None:
+        model.save(tmp)
+        with zipfile.ZipFile(tmp, "a") as z:
+            z.writestr(META_NAME, json.dumps(meta, indent=1, sort_keys=True))
+
+    atomic_write(path, write, durable=True)
+
+
+def last_checkpoint(out: str | Path) -> Path | None:
+    """The newest checkpoint in ``out/checkpoints``, if any."""
+    found = sorted((Path(out) / CHECKPOINTS).glob("step_*.zip"))
+    return found[-1] if found else None
+
+
+def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any]):
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Checkpoints(BaseCallback):
+        """Saves the model every ``every`` agent steps and at the end; keeps the last few."""
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.last = 0
+
+        def _on_training_start(self) -> None:
+            self.last = self.model.num_timesteps
+
+        def _save(self) -> None:
+            _save(self.model, folder / f"step_{self.model.num_timesteps:012d}.zip", meta)
+            self.last = self.model.num_timesteps
+            for old in sorted(folder.glob("step_*.zip"))[:-KEEP_CHECKPOINTS]:
+                old.unlink(missing_ok=True)
+
+        def _on_step(self) -> bool:
+            if self.model.num_timesteps - self.last >= every:
+                self._save()
+            return True
+
+        def _on_training_end(self) -> None:
+            if self.model.num_timesteps != self.last:
+                self._save()
+
+    return Checkpoints()
+
+
+def _versions() -> dict[str, str]:
+    out = {"python": platform.python_version()}
+    for dist in ("mrta-env", "torch", "stable-baselines3", "sb3-contrib", "gymnasium",
+                 "pettingzoo", "numpy", "pymunk"):  # fmt: skip
+        try:
+            out[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            out[dist] = "not installed"
+    return out
+
+
+# --------------------------------------------------------------------------- train
+
+
+def _algo_class(algo: str):
+    if algo == "maskable_ppo":
+        from sb3_contrib import MaskablePPO
+
+        return MaskablePPO
+    from stable_baselines3 import PPO
+
+    return PPO
+
+
+def _check_args(mode: str, algo: str, timesteps: int, envs: int, seed: int) -> None:
+    if mode not in MODES:
+        raise ValueError(f"mode={mode!r}; allowed: {', '.join(MODES)}")
+    if algo not in ALGOS:
+        raise ValueError(f"algo={algo!r}; allowed: {', '.join(ALGOS)}")
+    if mode == "bid" and algo == "maskable_ppo":
+        raise ValueError(
+            "algo='maskable_ppo' needs mode='task' (bids are continuous, nothing to mask); "
+            "use algo='ppo' with mode='bid'"
+        )
+    for name, v, low in (("timesteps", timesteps, 1), ("envs", envs, 1), ("seed", seed, 0)):
+        if isinstance(v, bool) or not isinstance(v, int) or v < low:
+            raise ValueError(f"{name}={v!r}: must be a whole number >= {low}")
+
+
+def _scenario_arg(scenario: Any) -> Any:
+    """A scenario as a string a worker (and config.yaml) can use: a preset name or an absolute
+    YAML path; mappings are kept as they are."""
+    if isinstance(scenario, (str, Path)):
+        p = Path(scenario)
+        if p.suffix in (".yaml", ".yml") and p.exists():
+            return str(p.resolve())
+        return str(scenario)
+    return scenario
+
+
+def train(
+    scenario: Any = "deadline",
+    mode: str = "task",
+    algo: str = "maskable_ppo",
+    timesteps: int = 100_000,
+    seed: int = 0,
+    out: str | Path = "runs/train",
+    envs: int = 1,
+    overrides: dict[str, Any] | None = None,
+    resume: bool = False,
+    auction: dict[str, Any] | None = None,
+    hyperparams: dict[str, Any] | None = None,
+    checkpoint_every: int | None = None,
+    progress: bool = True,
+    callbacks: list[Any] | None = None,
+    command: str | None = None,
+    torch_threads: int = 1,
+) -> TrainResult:
+    """Train a parameter-shared policy and write ``out`` (module docstring).
+
+    :param scenario: preset name, YAML path or mapping.
+    :param mode: ``"task"`` (the task-choice env) or ``"bid"`` (the bid env).
+    :param algo: ``"ppo"`` or ``"maskable_ppo"`` (task mode only).
+    :param timesteps: agent steps to train in total (a resumed run counts its earlier ones).
+    :param seed: seeds the network, SB3 and the first training episodes.
+    :param out: the output folder.
+    :param envs: env copies, each in its own worker process when > 1.
+    :param overrides: dotted scenario overrides (``{"tasks.deadline": 900}``).
+    :param resume: continue from the last checkpoint in ``out``.
+    :param auction: ``guerrero_oliver`` parameters of the bid env's auction (bid mode).
+    :param hyperparams: constructor arguments of the SB3 algorithm (``n_steps``, ``gamma``...).
+    :param checkpoint_every: agent steps between checkpoints (default: a tenth of the run).
+    :param progress: show SB3's progress bar (tqdm + rich).
+    :param callbacks: extra SB3 callbacks.
+    :param command: the command line to record in config.yaml (default: this call).
+    :param torch_threads: torch's intra-op threads (the networks are small: one thread is
+        fastest, and leaves the other cores to the env workers).
+    """
+    _check_args(mode, algo, timesteps, envs, seed)
+    overrides = dict(overrides or {})
+    auction = dict(auction or {})
+    if mode == "task" and auction:
+        raise ValueError("auction parameters only apply to mode='bid'")
+    hp = {**DEFAULT_HYPERPARAMS, **(hyperparams or {})}
+    scenario = _scenario_arg(scenario)
+    cfg = load_scenario(scenario, overrides)  # a bad scenario or override fails here
+    if mode == "bid":
+        baselines.make("guerrero_oliver", **auction)  # bad auction parameters fail here
+    out = Path(out)
+    settings = {
+        "scenario": scenario if isinstance(scenario, str) else copy.deepcopy(scenario),
+        "overrides": overrides,
+        "mode": mode,
+        "algo": algo,
+        "seed": seed,
+        "envs": envs,
+        "auction": auction,
+        "hyperparams": hp,
+    }
+    settings = json.loads(json.dumps(settings, default=str))
+    run_file = out / RUN_FILE
+    ckpt = last_checkpoint(out)
+    if resume:
+        if ckpt is None:
+            raise ValueError(f"resume: no checkpoint in {out / CHECKPOINTS} to resume from")
+        before = yaml.safe_load(run_file.read_text()) if run_file.exists() else None
+        if before is not None and before != settings:
+            diffs = [f"{k}: {before.get(k)!r} then, {settings[k]!r} now"
+                     for k in settings if before.get(k) != settings[k]]  # fmt: skip
+            raise ValueError(
+                f"resume: {out} was trained with other settings ({'; '.join(diffs)}); "
+                "choose another --out or the same settings"
+            )
+    elif ckpt is not None or (out / MODEL_FILE).exists():
+        raise ValueError(
+            f"{out} already holds a training run; pass resume (--resume) to continue it, or "
+            "choose another output folder (--out). Nothing was changed."
+        )
+
+    import torch
+    from stable_baselines3.common.vec_env import VecMonitor
+
+    from learning.vec_env import make_vec_env
+
+    torch.set_num_threads(torch_threads)
+    env_fn = functools.partial(make_env, mode, scenario, overrides, auction)
+    probe = env_fn()
+    shape = model_shape(mode, probe)
+    n_agents = probe.n
+    probe.close()
+    meta = {"shape": shape, "algo": algo, "auction": auction,
+            "scenario": settings["scenario"], "overrides": overrides}  # fmt: skip
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(run_file, yaml.safe_dump(settings, sort_keys=False))
+    venv = VecMonitor(make_vec_env(env_fn, envs=envs))
+    Algo = _algo_class(algo)
+    try:
+        if resume:
+            old = read_model_meta(ckpt)
+            check_shape(old, shape, ckpt)
+            model = Algo.load(ckpt, env=venv, device="cpu", tensorboard_log=str(out / TB_DIR))
+        else:
+            model = Algo("MlpPolicy", venv, seed=seed, device="cpu", verbose=0,
+                         tensorboard_log=str(out / TB_DIR), **hp)  # fmt: skip
+        start_steps = model.num_timesteps
+        every = checkpoint_every or max(1, timesteps // 10)
+        cbs = [_checkpoint_callback(out / CHECKPOINTS, every, meta), *(callbacks or [])]
+        t0 = time.perf_counter()
+        remaining = max(0, timesteps - start_steps)
+        if remaining:
+            model.learn(total_timesteps=remaining, callback=cbs, progress_bar=progress,
+                        reset_num_timesteps=not resume, tb_log_name=f"{mode}_{algo}")  # fmt: skip
+        wall = time.perf_counter() - t0
+    finally:
+        venv.close()
+    done = model.num_timesteps - start_steps
+    steps_per_s = done / n_agents / wall if wall > 0 and done else float("nan")
+    model_path = out / MODEL_FILE
+    _save(model, model_path, meta)
+    config = {
+        "command": command or _python_call(settings, timesteps, out, resume),
+        **settings,
+        "scenario_name": cfg.name,
+        "scenario_config": cfg.model_dump(mode="json"),
+        "timesteps": timesteps,
+        "num_timesteps": int(model.num_timesteps),
+        "resumed_from": str(ckpt) if resume else None,
+        "shape": shape,
+        "wall_time_s": round(wall, 3),
+        "env_steps_per_s": round(steps_per_s, 2) if steps_per_s == steps_per_s else None,
+        "torch_threads": torch.get_num_threads(),
+        "versions": _versions(),
+        "platform": platform.platform(),
+    }
+    atomic_write_text(out / CONFIG_FILE, yaml.safe_dump(config, sort_keys=False))
+    return TrainResult(out, model_path, int(model.num_timesteps), steps_per_s, wall, config, model)
+
+
+def _python_call(settings: dict[str, Any], timesteps: int, out: Path, resume: bool) -> str:
+    args = ", ".join(
+        f"{k}={v!r}" for k, v in {**settings, "timesteps": timesteps, "out": str(out),
+                                  "resume": resume}.items()
+    )  # fmt: skip
+    return f"learning.train.train({args})  # {shlex.join([sys.executable, *sys.argv])}"
+
+
+# --------------------------------------------------------------------------- evaluation
+
+
+def evaluation_experiment(
+    out: str | Path, seeds: list[int] | int = 10, policies: list[str] | None = None
+) -> dict[str, Any]:
+    """An experiment (a mapping ``mrta compare`` runs) that evaluates ``out/model.zip``
+    against every registered baseline (or ``policies``) on the same held-out seeds
+    (``EVAL_SEED_BASE + i`` when ``seeds`` is a count), in the model's scenario."""
+    out = Path(out)
+    model = out / MODEL_FILE
+    meta = read_model_meta(model)
+    if isinstance(seeds, int):
+        seeds = [EVAL_SEED_BASE + i for i in range(seeds)]
+    names = policies or [n for n in baselines.available() if n != "learned"]
+    return {
+        "name": f"eval_{out.name}",
+        "description": f"{model} against the baselines on held-out seeds",
+        "scenario": meta["scenario"],
+        "set": meta.get("overrides") or {},
+        "policies": [{"name": "learned", "path": str(model.resolve())}]
+        + [{"name": n} for n in names],
+        "seeds": list(seeds),
+    }

@@ -1,0 +1,254 @@
+"""From a PettingZoo ParallelEnv to a Stable-Baselines3 ``VecEnv``, one vector slot per agent
+(parameter sharing), with time limits kept as truncations.
+
+Why not SuperSuit: its ``concat_vec_envs_v1`` (through ``pettingzoo_env_to_vec_env_v1``) folds
+``truncated`` into ``done`` without ``TimeLimit.truncated``, so SB3 treats every time limit as a
+terminal state and never bootstraps the value there — and every preset of this project ends on
+its time limit; it also lacks ``seed``, ``has_attr``, ``env_method``, ``env_is_wrapped`` and
+``action_masks``, which SB3 2.x and MaskablePPO call.
+
+The adapter is two thin layers around SB3's own vector envs, so the auto-reset, the
+``terminal_observation`` and the ``TimeLimit.truncated`` flag are SB3's code:
+
+1. :class:`StackedAgents` turns a ParallelEnv whose agents all live for the whole episode into
+   one gymnasium ``Env`` with stacked observations ``(n, *obs)`` and actions ``(n, *act)``
+   (``Discrete(k)`` becomes ``MultiDiscrete([k] * n)``); the per-agent rewards and infos travel
+   in ``info["rewards"]`` and ``info["agents"]``; ``action_masks()`` is the wrapped env's.
+2. ``DummyVecEnv`` (``envs == 1``) or ``SubprocVecEnv`` (one worker process per copy) runs E
+   copies; SB3 sets ``TimeLimit.truncated = truncated and not terminated`` and stores the
+   final observation as ``terminal_observation`` before resetting.
+3. :class:`AgentSlots` splits each copy's n agents into n slots (``num_envs = E * n``): per-slot
+   rewards, dones, infos (the agent's own info plus the copy's ``TimeLimit.truncated`` and its
+   row of ``terminal_observation``), ``action_masks`` per slot, and ``get_attr``/``env_method``/
+   ``env_is_wrapped`` answered per slot from the slot's copy.
+
+>>> venv = make_vec_env(lambda: mrta_env.parallel_env("deadline", **{"env.observation": "flat"}),
+...                     envs=2)  # doctest: +SKIP
+>>> venv.num_envs  # 2 copies x 10 robots  # doctest: +SKIP
+20
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv, VecEnvWrapper
+
+__all__ = ["StackedAgents", "AgentSlots", "make_vec_env"]
+
+#: methods whose result is one value per agent (split over the slots, not repeated)
+PER_AGENT_METHODS = ("action_masks",)
+
+
+def _stack_space(space: gymnasium.Space, n: int) -> gymnasium.Space:
+    if isinstance(space, spaces.Discrete):
+        if space.start != 0:
+            raise ValueError(f"Discrete action spaces must start at 0, got start={space.start}")
+        return spaces.MultiDiscrete([int(space.n)] * n)
+    if isinstance(space, spaces.Box):
+        return spaces.Box(
+            np.broadcast_to(space.low, (n, *space.shape)).copy(),
+            np.broadcast_to(space.high, (n, *space.shape)).copy(),
+            dtype=space.dtype,
+        )
+    raise TypeError(f"only Box and Discrete spaces can be stacked over agents, got {space}")
+
+
+def _unstack_space(space: gymnasium.Space) -> gymnasium.Space:
+    if isinstance(space, spaces.MultiDiscrete):
+        return spaces.Discrete(int(space.nvec.flat[0]))
+    assert isinstance(space, spaces.Box)
+    return spaces.Box(space.low[0], space.high[0], dtype=space.dtype)
+
+
+class StackedAgents(gymnasium.Env):
+    """A ParallelEnv as one gymnasium Env, its agents stacked along the first axis.
+
+    Every agent must share one observation space (a ``Box``) and one action space, and all of
+    them must live from ``reset`` to the end of the episode (as in this project's envs);
+    anything else raises ``RuntimeError`` naming what differs.
+
+    :param env: the ParallelEnv (it is reset by this wrapper).
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, env: ParallelEnv):
+        self.par = env
+        self.agents_order = list(env.possible_agents)
+        self.n = len(self.agents_order)
+        first = self.agents_order[0]
+        obs_space, act_space = env.observation_space(first), env.action_space(first)
+        for a in self.agents_order[1:]:
+            if env.observation_space(a) != obs_space or env.action_space(a) != act_space:
+                raise RuntimeError(
+                    f"agent {a!r} has other spaces than {first!r}: cannot share a policy"
+                )
+        if not isinstance(obs_space, spaces.Box):
+            raise TypeError(f"observations must be a Box to be stacked, got {obs_space}")
+        self.observation_space = _stack_space(obs_space, self.n)
+        self.action_space = _stack_space(act_space, self.n)
+        self._discrete = isinstance(act_space, spaces.Discrete)
+
+    def _stack(self, obs: dict[str, Any]) -> np.ndarray:
+        missing = [a for a in self.agents_order if a not in obs]
+        if missing:
+            raise RuntimeError(
+                f"no observation for agent(s) {missing}: every agent must live for the whole episode"
+            )
+        return np.stack([np.asarray(obs[a]) for a in self.agents_order]).astype(
+            self.observation_space.dtype
+        )
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        obs, infos = self.par.reset(seed=seed, options=options)
+        return self._stack(obs), {"agents": [infos.get(a, {}) for a in self.agents_order]}
+
+    def step(self, action: np.ndarray):
+        if self._discrete:
+            acts = {a: int(action[i]) for i, a in enumerate(self.agents_order)}
+        else:
+            acts = {a: np.asarray(action[i]) for i, a in enumerate(self.agents_order)}
+        obs, rewards, terms, truncs, infos = self.par.step(acts)
+        live = set(self.par.agents)
+        if live and live != set(self.agents_order):
+            raise RuntimeError(
+                f"agents {sorted(set(self.agents_order) - live)} left before the episode ended"
+            )
+        r = np.array([float(rewards[a]) for a in self.agents_order], np.float32)
+        terminated = any(bool(terms[a]) for a in self.agents_order)
+        truncated = any(bool(truncs[a]) for a in self.agents_order) and not terminated
+        info = {"agents": [infos.get(a, {}) for a in self.agents_order], "rewards": r}
+        return self._stack(obs), float(r.mean()), terminated, truncated, info
+
+    def action_masks(self) -> np.ndarray:
+        """``(n, n_actions)`` bool: the wrapped env's ``action_masks()`` (all valid without one)."""
+        fn = getattr(self.par, "action_masks", None)
+        if fn is None:
+            return np.ones((self.n, int(self.action_space.nvec[0])), bool)
+        return np.asarray(fn(), bool)
+
+    def render(self):
+        return self.par.render()
+
+    def close(self) -> None:
+        self.par.close()
+
+
+class AgentSlots(VecEnvWrapper):
+    """Splits a VecEnv of :class:`StackedAgents` copies into one slot per agent.
+
+    Slot ``s`` is agent ``s % n`` of copy ``s // n``.
+
+    :param venv: a ``DummyVecEnv``/``SubprocVecEnv`` of :class:`StackedAgents`.
+    :param n_agents: agents per copy.
+    """
+
+    def __init__(self, venv: VecEnv, n_agents: int):
+        self.venv = venv
+        self.n = int(n_agents)
+        self.copies = venv.num_envs
+        VecEnv.__init__(
+            self,
+            num_envs=self.copies * self.n,
+            observation_space=_unstack_space(venv.observation_space),
+            action_space=_unstack_space(venv.action_space),
+        )
+        self.class_attributes = dict(inspect.getmembers(self.__class__))
+
+    def _copies_of(self, indices: Any) -> tuple[list[int], list[int]]:
+        slots = list(self._get_indices(indices))
+        return slots, sorted({s // self.n for s in slots})
+
+    def reset(self) -> np.ndarray:
+        obs = self.venv.reset()
+        infos = getattr(self.venv, "reset_infos", [{}] * self.copies)
+        self.reset_infos = [
+            (info.get("agents") or [{}] * self.n)[j] for info in infos for j in range(self.n)
+        ]
+        return obs.reshape(self.num_envs, *obs.shape[2:])
+
+    def step_async(self, actions: np.ndarray) -> None:
+        actions = np.asarray(actions)
+        self.venv.step_async(actions.reshape(self.copies, self.n, *actions.shape[1:]))
+
+    def step_wait(self):
+        obs, _, dones, infos = self.venv.step_wait()
+        rewards = np.concatenate([info["rewards"] for info in infos]).astype(np.float32)
+        slot_infos = []
+        for info in infos:
+            for j in range(self.n):
+                d = dict(info["agents"][j])
+                if "TimeLimit.truncated" in info:
+                    d["TimeLimit.truncated"] = info["TimeLimit.truncated"]
+                if "terminal_observation" in info:
+                    d["terminal_observation"] = info["terminal_observation"][j]
+                slot_infos.append(d)
+        return (
+            obs.reshape(self.num_envs, *obs.shape[2:]),
+            rewards,
+            np.repeat(dones, self.n),
+            slot_infos,
+        )
+
+    def action_masks(self) -> np.ndarray:
+        """``(num_envs, n_actions)``: every slot's mask (what MaskablePPO asks for)."""
+        return np.stack(self.env_method("action_masks"))
+
+    def env_method(self, method_name: str, *args, indices: Any = None, **kwargs) -> list[Any]:
+        slots, copies = self._copies_of(indices)
+        res = dict(
+            zip(
+                copies,
+                self.venv.env_method(method_name, *args, indices=copies, **kwargs),
+                strict=True,
+            )
+        )
+        if method_name in PER_AGENT_METHODS:
+            return [res[s // self.n][s % self.n] for s in slots]
+        return [res[s // self.n] for s in slots]
+
+    def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
+        slots, copies = self._copies_of(indices)
+        res = dict(zip(copies, self.venv.get_attr(attr_name, copies), strict=True))
+        return [res[s // self.n] for s in slots]
+
+    def set_attr(self, attr_name: str, value: Any, indices: Any = None) -> None:
+        _, copies = self._copies_of(indices)
+        self.venv.set_attr(attr_name, value, copies)
+
+    def env_is_wrapped(self, wrapper_class: type, indices: Any = None) -> list[bool]:
+        slots, copies = self._copies_of(indices)
+        res = dict(zip(copies, self.venv.env_is_wrapped(wrapper_class, copies), strict=True))
+        return [res[s // self.n] for s in slots]
+
+    def seed(self, seed: int | None = None) -> Sequence[int | None]:
+        """Seed the copies for their next reset: copy e gets ``seed + e`` (SB3's rule)."""
+        return self.venv.seed(seed)
+
+
+def make_vec_env(
+    env_fn: Callable[[], ParallelEnv],
+    envs: int = 1,
+    subprocess: bool | None = None,
+    start_method: str | None = None,
+) -> AgentSlots:
+    """``envs`` copies of ``env_fn()`` as one VecEnv with a slot per agent. ``subprocess``
+    (default: ``envs > 1``) runs each copy in its own worker process (SB3's
+    ``SubprocVecEnv``; ``env_fn`` is shipped with cloudpickle)."""
+    if envs < 1:
+        raise ValueError(f"envs={envs}: must be >= 1")
+    if subprocess is None:
+        subprocess = envs > 1
+    probe = env_fn()
+    n = len(probe.possible_agents)
+    probe.close()
+    fns = [lambda: StackedAgents(env_fn()) for _ in range(envs)]
+    venv = SubprocVecEnv(fns, start_method=start_method) if subprocess else DummyVecEnv(fns)
+    return AgentSlots(venv, n)
