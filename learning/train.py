@@ -191,7 +191,10 @@ def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any]):
     from stable_baselines3.common.callbacks import BaseCallback
 
     class Checkpoints(BaseCallback):
-        """Saves the model every ``every`` agent steps and at the end; keeps the last few."""
+        """Saves the model every ``every`` agent steps and at the end; keeps the last few.
+
+        Saves happen between a policy update and the next rollout (and after the last update),
+        so a checkpoint's weights, optimizer state and step counter belong together."""
 
         def __init__(self) -> None:
             super().__init__()
@@ -206,14 +209,15 @@ def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any]):
             for old in sorted(folder.glob("step_*.zip"))[:-KEEP_CHECKPOINTS]:
                 old.unlink(missing_ok=True)
 
-        def _on_step(self) -> bool:
+        def _on_rollout_start(self) -> None:
             if self.model.num_timesteps - self.last >= every:
                 self._save()
+
+        def _on_step(self) -> bool:
             return True
 
         def _on_training_end(self) -> None:
-            if self.model.num_timesteps != self.last:
-                self._save()
+            self._save()
 
     return Checkpoints()
 
@@ -360,8 +364,6 @@ def train(
     probe.close()
     meta = {"shape": shape, "algo": algo, "auction": auction,
             "scenario": settings["scenario"], "overrides": overrides}  # fmt: skip
-    out.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(run_file, yaml.safe_dump(settings, sort_keys=False))
     venv = VecMonitor(make_vec_env(env_fn, envs=envs))
     Algo = _algo_class(algo)
     try:
@@ -370,8 +372,14 @@ def train(
             check_shape(old, shape, ckpt)
             model = Algo.load(ckpt, env=venv, device="cpu", tensorboard_log=str(out / TB_DIR))
         else:
-            model = Algo("MlpPolicy", venv, seed=seed, device="cpu", verbose=0,
-                         tensorboard_log=str(out / TB_DIR), **hp)  # fmt: skip
+            try:
+                model = Algo("MlpPolicy", venv, seed=seed, device="cpu", verbose=0,
+                             tensorboard_log=str(out / TB_DIR), **hp)  # fmt: skip
+            except TypeError as exc:
+                raise ValueError(f"hyperparams: {exc}") from None
+        # the model could be built: only now is anything written
+        out.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(run_file, yaml.safe_dump(settings, sort_keys=False))
         start_steps = model.num_timesteps
         every = checkpoint_every or max(1, timesteps // 10)
         cbs = [_checkpoint_callback(out / CHECKPOINTS, every, meta), *(callbacks or [])]

@@ -1,0 +1,266 @@
+"""Training end to end: a short run on a tiny scenario beats ``random`` on held-out seeds,
+checkpoints resume with their step counter and optimizer state, model files of another shape
+are refused, and the ``learned`` policy runs in ``mrta run``, process pools and Ray."""
+
+from __future__ import annotations
+
+import copy
+import json
+
+import numpy as np
+import pytest
+import torch
+import yaml
+from dists import ensure_project_entry_points
+from stable_baselines3.common.callbacks import BaseCallback
+from typer.testing import CliRunner
+
+import baselines
+import mrta_env
+from learning.train import EVAL_SEED_BASE, last_checkpoint, read_model_meta, train
+from mrta.cli import app
+
+#: 3 robots, 3 objects, one of priority 5 worth an on-time bonus of 100: the choice of task
+#: matters (random: ~0.25 of deadlines met), and episodes are ~50 decisions long
+TINY = {
+    "name": "tiny",
+    "description": "3 robots, 3 objects (one of priority 5), small arena, short episodes.",
+    "world": {"arena": [240, 160], "ticks": 1500, "depot": {"position": [220, 80], "radius": 10}},
+    "robots": [{"count": 3, "load_capacity": 2, "speed": 3}],
+    "tasks": {"count": 3, "weight": 6, "deadline": 150, "priority": [1, 1, 5]},
+    "env": {"reward": {"weight": 1.0, "on_time_bonus": 20.0}},
+}
+HP = {"n_steps": 64, "batch_size": 96, "learning_rate": 1e-3}
+HELD_OUT = [EVAL_SEED_BASE + i for i in range(10)]
+
+
+@pytest.fixture(scope="module")
+def entry_points(tmp_path_factory):
+    with pytest.MonkeyPatch.context() as mp:
+        ensure_project_entry_points(tmp_path_factory.mktemp("site"), mp, "mrta.policies")
+        baselines.load_plugins(refresh=True)
+        yield
+    baselines.load_plugins(refresh=True)
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    path = tmp_path_factory.mktemp("scenario") / "tiny.yaml"
+    path.write_text(yaml.safe_dump(TINY))
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def trained(tiny, tmp_path_factory, entry_points):
+    out = tmp_path_factory.mktemp("run") / "tiny_task"
+    return train(tiny, mode="task", algo="maskable_ppo", timesteps=3000, seed=0, out=out,
+                 hyperparams=HP, progress=False)  # fmt: skip
+
+
+def _evaluate(scenario, policy, params, seeds):
+    returns, met = [], []
+    for seed in seeds:
+        env = mrta_env.parallel_env(scenario)
+        pol = baselines.make(policy, **params)
+        env.reset(seed=seed)
+        pol.reset(env)
+        total = 0.0
+        while env.agents:
+            _, rew, *_ = env.step(pol.act(env))
+            total += rew["robot_0"]
+        returns.append(total)
+        met.append(env.unwrapped.metrics()["deadline_met_rate"])
+    return float(np.mean(returns)), float(np.nanmean(met))
+
+
+def test_a_short_run_beats_random_on_held_out_seeds(trained, tiny):
+    assert trained.num_timesteps >= 3000
+    learned_ret, learned_met = _evaluate(
+        tiny, "learned", {"path": str(trained.model_path)}, HELD_OUT
+    )
+    random_ret, random_met = _evaluate(tiny, "random", {}, HELD_OUT)
+    # the stated margin: 1.5 x random's team return and 15 points more deadlines met
+    # (training seeds 0-3 give 2.1-4.8 x and +27 to +72 points on these seeds)
+    assert learned_ret >= 1.5 * random_ret, (learned_ret, random_ret)
+    assert learned_met >= random_met + 0.15, (learned_met, random_met)
+
+
+def test_model_and_config_files(trained, tiny):
+    meta = read_model_meta(trained.model_path)
+    assert meta["shape"] == {"mode": "task", "K": 3, "robots": 3,
+                             "observation_size": 15 + 3 + 30 + 5, "actions": 5}  # fmt: skip
+    cfg = yaml.safe_load((trained.out / "config.yaml").read_text())
+    assert cfg["scenario"] == tiny and cfg["scenario_name"] == "tiny" and cfg["seed"] == 0
+    assert cfg["scenario_config"]["tasks"]["priority"] == [1, 1, 5]
+    assert "learning.train.train(" in cfg["command"]
+    assert {"torch", "stable-baselines3", "sb3-contrib", "mrta-env"} <= set(cfg["versions"])
+    assert cfg["num_timesteps"] == trained.num_timesteps and cfg["env_steps_per_s"] > 0
+    assert list((trained.out / "tb").rglob("events.out.tfevents.*"))
+    assert last_checkpoint(trained.out) is not None
+
+
+class Capture(BaseCallback):
+    """Records the step counter and the optimizer state when training starts."""
+
+    def _on_training_start(self) -> None:
+        self.start_steps = self.model.num_timesteps
+        self.optimizer = copy.deepcopy(self.model.policy.optimizer.state_dict())
+        self.weights = {k: v.clone() for k, v in self.model.policy.state_dict().items()}
+
+    def _on_step(self) -> bool:
+        return True
+
+
+def _same_optimizer_state(a: dict, b: dict) -> bool:
+    if a["param_groups"] != b["param_groups"] or a["state"].keys() != b["state"].keys():
+        return False
+    return all(
+        all(torch.equal(torch.as_tensor(sa[k]), torch.as_tensor(b["state"][i][k])) for k in sa)
+        for i, sa in a["state"].items()
+    )
+
+
+def test_a_resumed_run_continues_from_its_checkpoint(tiny, tmp_path, entry_points):
+    out = tmp_path / "run"
+    first = train(tiny, mode="bid", algo="ppo", timesteps=384, seed=1, out=out,
+                  hyperparams={"n_steps": 64, "batch_size": 64}, checkpoint_every=192,
+                  progress=False)  # fmt: skip
+    ckpt = last_checkpoint(out)
+    assert ckpt.name == f"step_{first.num_timesteps:012d}.zip"
+    saved_opt = first.model.policy.optimizer.state_dict()
+    assert saved_opt["state"]  # Adam has moments to restore
+    cap = Capture()
+    second = train(tiny, mode="bid", algo="ppo", timesteps=768, seed=1, out=out, resume=True,
+                   hyperparams={"n_steps": 64, "batch_size": 64}, checkpoint_every=192,
+                   progress=False, callbacks=[cap])  # fmt: skip
+    assert cap.start_steps == first.num_timesteps
+    assert _same_optimizer_state(cap.optimizer, saved_opt)
+    for k, v in first.model.policy.state_dict().items():
+        assert torch.equal(cap.weights[k], v), k
+    assert second.num_timesteps >= 768 and second.config["resumed_from"] == str(ckpt)
+    assert last_checkpoint(out).name == f"step_{second.num_timesteps:012d}.zip"
+    # the curve goes on in the same TensorBoard folder, the checkpoints are pruned
+    assert len(list((out / "checkpoints").glob("step_*.zip"))) <= 3
+    with pytest.raises(ValueError, match="already holds a training run"):
+        train(tiny, mode="bid", algo="ppo", timesteps=768, seed=1, out=out, progress=False)
+    with pytest.raises(ValueError, match=r"other settings \(seed: 1 then, 2 now\)"):
+        train(tiny, mode="bid", algo="ppo", timesteps=900, seed=2, out=out, resume=True,
+              hyperparams={"n_steps": 64, "batch_size": 64}, progress=False)  # fmt: skip
+    with pytest.raises(ValueError, match="no checkpoint"):
+        train(tiny, mode="bid", timesteps=100, algo="ppo", out=tmp_path / "empty", resume=True)
+
+
+@pytest.mark.parametrize(
+    "kw, words",
+    [
+        ({"mode": "bid", "algo": "maskable_ppo"}, "needs mode='task'"),
+        ({"mode": "vote"}, "mode='vote'; allowed: bid, task"),
+        ({"algo": "a2c"}, "algo='a2c'; allowed: ppo, maskable_ppo"),
+        ({"timesteps": 0}, "timesteps=0"),
+        ({"mode": "task", "auction": {"interference": "polynomial"}}, "only apply to mode='bid'"),
+        ({"mode": "bid", "algo": "ppo", "auction": {"interference": "x"}}, "interference='x'"),
+    ],
+)
+def test_bad_arguments_are_refused_before_anything_is_written(tiny, tmp_path, kw, words):
+    with pytest.raises(ValueError, match=words.replace("(", r"\(").replace(")", r"\)")):
+        train(tiny, out=tmp_path / "r", progress=False, **kw)
+    assert not (tmp_path / "r").exists()
+
+
+def test_a_model_of_another_shape_is_refused_naming_both(trained, entry_points, tmp_path):
+    path = str(trained.model_path)
+    env = mrta_env.parallel_env("deadline", **{"world.ticks": 300})
+    env.reset(seed=0)
+    pol = baselines.make("learned", path=path)
+    with pytest.raises(ValueError) as err:
+        pol.reset(env)
+    msg = str(err.value)
+    assert "trained for mode=task, K=3 task slots, 3 robots, observation size 53" in msg
+    assert "this scenario has mode=task, K=3 task slots, 10 robots, observation size 53" in msg
+    env2 = mrta_env.parallel_env("deadline", **{"world.ticks": 300, "tasks.count": 2})
+    env2.reset(seed=0)
+    with pytest.raises(ValueError, match="this scenario has mode=task, K=2 task slots"):
+        baselines.make("learned", path=path, any_team_size=True).reset(env2)
+    # the network is shared over robots: another team size runs when asked for
+    pol = baselines.make("learned", path=path, any_team_size=True)
+    pol.reset(env)
+    while env.agents:
+        env.step(pol.act(env))
+    bad = tmp_path / "bad.zip"
+    bad.write_bytes(b"not a model")
+    with pytest.raises(ValueError, match="is not a model written by `mrta train` \\(not a zip"):
+        baselines.make("learned", path=str(bad))
+    with pytest.raises(ValueError, match="no such model file"):
+        baselines.make("learned", path=str(tmp_path / "nothing.zip"))
+    with pytest.raises(ValueError, match="path is required"):
+        baselines.make("learned")
+
+
+def test_learned_runs_in_mrta_run_and_process_pools(trained, tiny, tmp_path, entry_points):
+    from mrta.compare import compare
+
+    runner = CliRunner()
+    res = runner.invoke(app, ["run", tiny, "--policy", f"learned:path={trained.model_path}",
+                              "--json", "--no-progress", "--seed", "3"])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    local = json.loads(res.output)
+    exp = {"name": "learned_pool", "scenario": tiny,
+           "policies": [{"name": "learned", "path": str(trained.model_path)}, {"name": "random"}],
+           "seeds": [3, 4]}  # fmt: skip
+    df = compare(exp, tmp_path / "pool", workers=2, progress=False)
+    row = df[(df.policy == "learned") & (df.seed == 3)].iloc[0]
+    assert row["tasks_finished"] == local["tasks_finished"]
+    assert row["weight_delivered"] == local["weight_delivered"]
+
+
+def test_learned_under_ray(trained, tiny, tmp_path, entry_points):
+    ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'mrta-env[ray]')")
+    from mrta.compare import compare
+
+    exp = {"name": "learned_ray", "scenario": tiny,
+           "policies": [{"name": "learned", "path": str(trained.model_path)}], "seeds": [3, 4]}  # fmt: skip
+    local = compare(exp, tmp_path / "local", workers=1, progress=False)
+    ray.init(num_cpus=2, include_dashboard=False)
+    try:
+        df = compare(exp, tmp_path / "ray", backend="ray", workers=2, progress=False)
+    finally:
+        ray.shutdown()
+    assert list(df["tasks_finished"]) == list(local["tasks_finished"])
+    assert list(df["weight_delivered"]) == list(local["weight_delivered"])
+
+
+def test_mrta_train_end_to_end(tiny, tmp_path, entry_points):
+    out = tmp_path / "cli"
+    runner = CliRunner()
+    res = runner.invoke(app, ["train", tiny, "--mode", "bid", "--timesteps", "192", "--seed", "2",
+                              "--out", str(out), "--hp", "n_steps=32", "--hp", "batch_size=48",
+                              "--auction", "interference=polynomial", "--eval-seeds", "2",
+                              "--workers", "1", "--no-progress"])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    cfg = yaml.safe_load((out / "config.yaml").read_text())
+    assert cfg["command"].startswith("mrta ") and cfg["algo"] == "ppo" and cfg["mode"] == "bid"
+    assert cfg["auction"] == {"interference": "polynomial"}
+    summary = (out / "eval" / "summary.md").read_text()
+    names = [n for n in baselines.available() if n != "learned"]
+    for name in ["learned", *names]:
+        assert f"| {name} |" in summary or f"| {name} " in summary, name
+    rows = (out / "eval" / "results.csv").read_text().splitlines()
+    assert len(rows) == 1 + 2 * (1 + len(names))
+    assert "learned" in res.output
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["--mode", "bid", "--algo", "maskable_ppo"], "needs mode='task'"),
+        (["--set", "tasks.count=0"], "tasks.count"),
+        (["--hp", "n_steps"], "--hp 'n_steps': expected KEY=VALUE"),
+        (["--hp", "no_such_argument=1"], "no_such_argument"),
+    ],
+)
+def test_mrta_train_bad_input_exits_2(tiny, tmp_path, args, words):
+    res = CliRunner().invoke(app, ["train", tiny, "--out", str(tmp_path / "r"), "--timesteps",
+                                   "64", "--no-progress", *args])  # fmt: skip
+    assert res.exit_code == 2, res.output
+    assert words in res.output and "Traceback" not in res.output
+    assert not (tmp_path / "r").exists()
