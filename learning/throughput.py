@@ -1,0 +1,76 @@
+"""Training throughput against the env alone: PPO env steps/s over the raw env's steps/s on the
+same scenario and mode, measured in the same run (a figure for ``mrta bench`` and the docs).
+
+``measure(scenario, mode)`` steps the env a learner of ``mode`` trains on (the task-choice env
+with a random valid action per free robot, or the bid env with random bids) for
+``raw_steps`` steps, trains for ``timesteps`` agent steps into a temporary folder, and steps
+the env again (the two raw figures bracket the training: the machine's load changes).
+
+>>> from learning.throughput import measure
+>>> measure("deadline", "task", timesteps=12800)  # doctest: +SKIP
+{'raw_env_steps_per_s': 150.2, 'ppo_env_steps_per_s': 108.9, 'ratio': 0.72, ...}
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from typing import Any
+
+import numpy as np
+
+from learning.train import make_env, train
+
+__all__ = ["measure", "raw_steps_per_s"]
+
+
+def raw_steps_per_s(
+    scenario: Any, mode: str, steps: int = 1000, overrides: dict[str, Any] | None = None
+) -> float:
+    """Env steps/s of the ``mode`` learner's env under random (valid) actions."""
+    env = make_env(mode, scenario, overrides, {})
+    rng = np.random.default_rng(0)
+    env.reset(seed=0)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        if not env.agents:
+            env.reset()
+        if mode == "task":
+            masks = env.action_masks()
+            acts = {
+                a: int(rng.choice(np.flatnonzero(masks[env.agent_index[a]]))) for a in env.agents
+            }
+        else:
+            acts = {a: rng.uniform(-1, 1, env.K).astype(np.float32) for a in env.agents}
+        env.step(acts)
+    return steps / (time.perf_counter() - t0)
+
+
+def measure(
+    scenario: Any = "deadline",
+    mode: str = "task",
+    timesteps: int = 12_800,
+    raw_steps: int = 1000,
+    overrides: dict[str, Any] | None = None,
+    envs: int = 1,
+) -> dict[str, Any]:
+    """PPO (MaskablePPO in task mode) training env steps/s against the raw env's; see the
+    module docstring."""
+    before = raw_steps_per_s(scenario, mode, raw_steps, overrides)
+    algo = "maskable_ppo" if mode == "task" else "ppo"
+    with tempfile.TemporaryDirectory() as tmp:
+        res = train(scenario, mode=mode, algo=algo, timesteps=timesteps, out=tmp, envs=envs,
+                    overrides=overrides, progress=False)  # fmt: skip
+    after = raw_steps_per_s(scenario, mode, raw_steps, overrides)
+    raw = (before + after) / 2
+    return {
+        "scenario": scenario,
+        "mode": mode,
+        "algo": algo,
+        "envs": envs,
+        "raw_env_steps_per_s": round(raw, 1),
+        "raw_before_after": (round(before, 1), round(after, 1)),
+        "ppo_env_steps_per_s": round(res.env_steps_per_s, 1),
+        "ratio": round(res.env_steps_per_s / raw, 3),
+        "train_wall_s": round(res.wall_time_s, 1),
+    }
