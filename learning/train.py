@@ -429,14 +429,15 @@ def evaluation_experiment(
     out: str | Path, seeds: list[int] | int = 10, policies: list[str] | None = None
 ) -> dict[str, Any]:
     """An experiment (a mapping ``mrta compare`` runs) that evaluates ``out/model.zip``
-    against every registered baseline (or ``policies``) on the same held-out seeds
+    against every built-in baseline (or ``policies``) on the same held-out seeds
     (``EVAL_SEED_BASE + i`` when ``seeds`` is a count), in the model's scenario."""
     out = Path(out)
     model = out / MODEL_FILE
     meta = read_model_meta(model)
     if isinstance(seeds, int):
         seeds = [EVAL_SEED_BASE + i for i in range(seeds)]
-    names = policies or [n for n in baselines.available() if n != "learned"]
+    plugins = baselines.load_plugins()  # e.g. `learned` itself: not a baseline
+    names = policies or [n for n in baselines.available() if n not in plugins]
     return {
         "name": f"eval_{out.name}",
         "description": f"{model} against the baselines on held-out seeds",

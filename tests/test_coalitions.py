@@ -306,7 +306,8 @@ def test_registry_errors_list_what_exists():
     assert {"guerrero_oliver", "threshold_priority", "greedy_nearest", "random"} <= set(names)
 
 
-@pytest.mark.parametrize("name", sorted(baselines.available()))
+# plugin policies (e.g. `learned`, which needs a model file) are tested where they are defined
+@pytest.mark.parametrize("name", sorted(set(baselines.available()) - set(baselines.load_plugins())))
 def test_every_registered_policy_finishes_tasks_on_its_preset(name):
     preset = baselines.preset_of(name)
     ticks = {} if preset == "dynamic_assignment" else {"world.ticks": 6000}

@@ -234,14 +234,15 @@ def test_mrta_train_end_to_end(tiny, tmp_path, entry_points):
     runner = CliRunner()
     res = runner.invoke(app, ["train", tiny, "--mode", "bid", "--timesteps", "192", "--seed", "2",
                               "--out", str(out), "--hp", "n_steps=32", "--hp", "batch_size=48",
-                              "--auction", "interference=polynomial", "--eval-seeds", "2",
+                              "--auction", "interference=polynomial", "--eval-seeds", "2", "--envs", "2",
                               "--workers", "1", "--no-progress"])  # fmt: skip
     assert res.exit_code == 0, res.output
     cfg = yaml.safe_load((out / "config.yaml").read_text())
     assert cfg["command"].startswith("mrta ") and cfg["algo"] == "ppo" and cfg["mode"] == "bid"
-    assert cfg["auction"] == {"interference": "polynomial"}
+    assert cfg["auction"] == {"interference": "polynomial"} and cfg["envs"] == 2
+    assert cfg["num_timesteps"] >= 192  # 2 worker copies x 3 robots x 32 steps per rollout
     summary = (out / "eval" / "summary.md").read_text()
-    names = [n for n in baselines.available() if n != "learned"]
+    names = [n for n in baselines.available() if n not in baselines.load_plugins()]
     for name in ["learned", *names]:
         assert f"| {name} |" in summary or f"| {name} " in summary, name
     rows = (out / "eval" / "results.csv").read_text().splitlines()
