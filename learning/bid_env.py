@@ -67,11 +67,23 @@ from baselines.guerrero_oliver import GuerreroOliver
 from mrta_env.env import AgentKeyError, MRTAParallelEnv
 from mrta_env.snapshot import Snapshot
 
-__all__ = ["BidEnv", "bid_env", "bid_observations", "N_SELF_EXTRA", "N_SLOT_EXTRA"]
+__all__ = [
+    "BidEnv",
+    "bid_env",
+    "bid_observations",
+    "observation_size",
+    "N_SELF_EXTRA",
+    "N_SLOT_EXTRA",
+]
 
 #: fields added per robot (in a group, leads) and per task slot (work capacity, led, recruits)
 N_SELF_EXTRA = 2
 N_SLOT_EXTRA = 3
+
+
+def observation_size(base_dim: int, K: int) -> int:
+    """Length of a bid-env observation over a base observation of ``base_dim`` values."""
+    return base_dim + N_SELF_EXTRA + N_SLOT_EXTRA * K
 
 
 def bid_observations(base_obs: np.ndarray, auction: GuerreroOliver, snap: Snapshot) -> np.ndarray:
@@ -134,12 +146,9 @@ class BidEnv(ParallelEnv):
         else:  # flat: the mask (K + 2 values) is appended
             base_box = base_space
             self.base_dim = int(base_box.shape[0]) - (self.K + 2)
-        low = np.concatenate(
-            [base_box.low[: self.base_dim], np.zeros(N_SELF_EXTRA + N_SLOT_EXTRA * self.K)]
-        )
-        high = np.concatenate(
-            [base_box.high[: self.base_dim], np.ones(N_SELF_EXTRA + N_SLOT_EXTRA * self.K)]
-        )
+        extra = observation_size(self.base_dim, self.K) - self.base_dim
+        low = np.concatenate([base_box.low[: self.base_dim], np.zeros(extra)])
+        high = np.concatenate([base_box.high[: self.base_dim], np.ones(extra)])
         self._obs_space = gymnasium.spaces.Box(
             low.astype(np.float32), high.astype(np.float32), dtype=np.float32
         )

@@ -24,7 +24,8 @@ import numpy as np
 
 import baselines
 from baselines.base import Policy
-from learning.train import check_shape, read_model_meta
+from learning.train import algo_class, check_shape, read_model_meta
+from mrta_env.actions import KEEP, n_actions
 
 __all__ = ["LearnedPolicy"]
 
@@ -52,10 +53,8 @@ class LearnedPolicy(Policy):
             import torch
 
             torch.set_num_threads(1)
-            from learning.train import _algo_class
-
             try:
-                self._model = _algo_class(self.meta["algo"]).load(self.path, device="cpu")
+                self._model = algo_class(self.meta["algo"]).load(self.path, device="cpu")
             except Exception as exc:
                 raise ValueError(
                     f"path={str(self.path)!r}: the model cannot be loaded: {exc}"
@@ -68,11 +67,11 @@ class LearnedPolicy(Policy):
         space = base.observation_space(base.possible_agents[0])
         D = space["observation"].shape[0] if hasattr(space, "spaces") else space.shape[0] - (K + 2)
         if self.mode == "bid":
-            from learning.bid_env import N_SELF_EXTRA, N_SLOT_EXTRA
+            from learning.bid_env import observation_size
 
-            size, actions = D + N_SELF_EXTRA + N_SLOT_EXTRA * K, K
-        else:
-            size, actions = D + K + 2, K + 2
+            size, actions = observation_size(D, K), K
+        else:  # the observation with the mask appended
+            size, actions = D + n_actions(K), n_actions(K)
         return {"mode": self.mode, "K": K, "robots": base.n, "observation_size": size,
                 "actions": actions}  # fmt: skip
 
@@ -112,7 +111,6 @@ class LearnedPolicy(Policy):
             bids, _ = model.predict(x, deterministic=self.deterministic)
             return self.auction.act(env, bids=np.clip(np.asarray(bids, float), -1.0, 1.0))
         from learning.task_env import decision_masks
-        from mrta_env.actions import KEEP
 
         allowed = decision_masks(masks, snap)
         x = np.concatenate([rows, masks.astype(np.float32)], axis=1)

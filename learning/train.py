@@ -51,6 +51,7 @@ from mrta_env.files import atomic_write, atomic_write_text
 
 __all__ = [
     "MODES",
+    "algo_class",
     "ALGOS",
     "EVAL_SEED_BASE",
     "TrainResult",
@@ -74,8 +75,10 @@ META_NAME = "mrta.json"
 #: held-out evaluation seeds start here, far from the training seeds
 EVAL_SEED_BASE = 1_000_000
 KEEP_CHECKPOINTS = 3
-#: PPO settings used unless ``hyperparams`` says otherwise (per-slot rollout length)
-DEFAULT_HYPERPARAMS: dict[str, Any] = {"n_steps": 128, "batch_size": 256, "learning_rate": 3e-4}
+#: PPO settings used unless ``hyperparams`` says otherwise: ``n_steps`` per slot, so a rollout
+#: holds ``n_steps x envs x robots`` samples; ``batch_size`` defaults to half a rollout (two
+#: minibatches per epoch, as MAPPO-style shared-parameter PPO does), 5 epochs
+DEFAULT_HYPERPARAMS: dict[str, Any] = {"n_steps": 128, "n_epochs": 5, "learning_rate": 3e-4}
 
 
 @dataclass
@@ -236,7 +239,8 @@ def _versions() -> dict[str, str]:
 # --------------------------------------------------------------------------- train
 
 
-def _algo_class(algo: str):
+def algo_class(algo: str):
+    """The SB3 algorithm class of ``algo`` (``ppo`` or ``maskable_ppo``)."""
     if algo == "maskable_ppo":
         from sb3_contrib import MaskablePPO
 
@@ -318,6 +322,7 @@ def train(
     hp = {**DEFAULT_HYPERPARAMS, **(hyperparams or {})}
     scenario = _scenario_arg(scenario)
     cfg = load_scenario(scenario, overrides)  # a bad scenario or override fails here
+    hp.setdefault("batch_size", max(1, int(hp["n_steps"]) * envs * cfg.n_robots // 2))
     if mode == "bid":
         baselines.make("guerrero_oliver", **auction)  # bad auction parameters fail here
     out = Path(out)
@@ -365,7 +370,7 @@ def train(
     meta = {"shape": shape, "algo": algo, "auction": auction,
             "scenario": settings["scenario"], "overrides": overrides}  # fmt: skip
     venv = VecMonitor(make_vec_env(env_fn, envs=envs))
-    Algo = _algo_class(algo)
+    Algo = algo_class(algo)
     try:
         if resume:
             old = read_model_meta(ckpt)

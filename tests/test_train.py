@@ -30,7 +30,8 @@ TINY = {
     "tasks": {"count": 3, "weight": 6, "deadline": 150, "priority": [1, 1, 5]},
     "env": {"reward": {"weight": 1.0, "on_time_bonus": 20.0}},
 }
-HP = {"n_steps": 64, "batch_size": 96, "learning_rate": 1e-3}
+#: the settings the margin below was checked with (training seeds 0-3)
+HP = {"n_steps": 64, "batch_size": 96, "n_epochs": 10, "learning_rate": 1e-3}
 HELD_OUT = [EVAL_SEED_BASE + i for i in range(10)]
 
 
