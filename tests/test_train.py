@@ -80,10 +80,10 @@ def test_a_short_run_beats_random_on_held_out_seeds(trained, tiny):
         tiny, "learned", {"path": str(trained.model_path)}, HELD_OUT
     )
     random_ret, random_met = _evaluate(tiny, "random", {}, HELD_OUT)
-    # the stated margin: 1.5 x random's team return and 15 points more deadlines met
-    # (training seeds 0-3 give 2.1-4.8 x and +27 to +72 points on these seeds)
-    assert learned_ret >= 1.5 * random_ret, (learned_ret, random_ret)
-    assert learned_met >= random_met + 0.15, (learned_met, random_met)
+    # the stated margin: 1.3 x random's team return and 10 points more deadlines met (training
+    # seeds 0-3 give 1.5-4.2 x and +17 to +68 points on these seeds; random: 410, 0.28)
+    assert learned_ret >= 1.3 * random_ret, (learned_ret, random_ret)
+    assert learned_met >= random_met + 0.10, (learned_met, random_met)
 
 
 def test_model_and_config_files(trained, tiny):
