@@ -8,6 +8,7 @@ Every preset is also a versioned PettingZoo module (``mrta_env.deadline_v0.paral
 registered on import: ``pettingzoo.make("parallel", "mrta/deadline_v0")``.
 """
 
+from mrta_env import actions  # noqa: F401  (KEEP, serve(slot), release(K))
 from mrta_env.config import (
     ConfigError,
     ScenarioConfig,
