@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import inspect
+import math
 from collections.abc import Callable
 from typing import Any
 
@@ -71,6 +72,12 @@ def make(name: str, **params: Any) -> Policy:
         raise ValueError(
             f"policy {name!r} has no parameter(s) {', '.join(bad)}; parameters: {listed}"
         )
+    non_finite = [k for k, v in params.items() if isinstance(v, float) and not math.isfinite(v)]
+    if non_finite:
+        raise ValueError(
+            f"policy {name!r}: {', '.join(f'{k}={params[k]!r}' for k in non_finite)}: "
+            "parameters must be finite numbers (not nan or inf)"
+        )
     try:
         return _REGISTRY[name](**params)
     except (TypeError, ValueError) as exc:
@@ -78,8 +85,9 @@ def make(name: str, **params: Any) -> Policy:
 
 
 def parse_policy_spec(spec: str) -> tuple[str, dict[str, Any]]:
-    """Parse ``NAME[:k=v,...]`` (values read as YAML scalars: ``3``, ``0.5``, ``true``, ``abc``)."""
-    import yaml
+    """Parse ``NAME[:k=v,...]`` (values read as YAML scalars: ``3``, ``0.5``, ``true``, ``abc``,
+    within the limits of :func:`mrta_env.yaml_input.parse_yaml_value`)."""
+    from mrta_env.yaml_input import parse_yaml_value
 
     name, _, rest = spec.partition(":")
     params: dict[str, Any] = {}
@@ -87,5 +95,5 @@ def parse_policy_spec(spec: str) -> tuple[str, dict[str, Any]]:
         key, eq, value = item.partition("=")
         if not eq or not key:
             raise ValueError(f"policy spec {spec!r}: expected NAME:key=value,..., got {item!r}")
-        params[key.strip()] = yaml.safe_load(value)
+        params[key.strip()] = parse_yaml_value(value, key.strip(), f"policy spec {name.strip()!r}")
     return name.strip(), params

@@ -44,13 +44,13 @@ from baselines.interference_model import (
     InterferenceModel,
     load_model,
 )
-from mrta_env.config import CONFIG_DIR
+from mrta_env.config import shipped_file
 from mrta_env.papers import work_capacity
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
 __all__ = ["GuerreroOliver", "work_capacity", "DEFAULT_MODEL_PATH"]
 
-DEFAULT_MODEL_PATH = CONFIG_DIR / "models" / "interference_default.yaml"
+DEFAULT_MODEL_PATH = shipped_file("models", "interference_default")
 _KINDS = ("none", "polynomial", "exponential")
 
 

@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from mrta_env.config import ConfigError, read_yaml, validate
 from mrta_env.files import atomic_write_text
+from mrta_env.schema import Real
 
 __all__ = ["CoefficientTable", "InterferenceModel", "PAPER_TABLE1", "load_model", "MODEL_FORMAT"]
 
@@ -32,11 +33,11 @@ MODEL_FORMAT = "mrta-interference-model/1"
 class CoefficientTable(BaseModel):
     """α, β, γ tabulated at increasing object-depot distances."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
-    distances: Annotated[list[Annotated[float, Field(gt=0)]], Field(min_length=1)]
-    alpha: list[float]
-    beta: list[float]
-    gamma: list[float]
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+    distances: Annotated[list[Annotated[Real, Field(gt=0)]], Field(min_length=1)]
+    alpha: list[Real]
+    beta: list[Real]
+    gamma: list[Real]
 
     @model_validator(mode="after")
     def _shape(self) -> CoefficientTable:
@@ -57,7 +58,7 @@ class CoefficientTable(BaseModel):
 class InterferenceModel(BaseModel):
     """A fitted interference model (see the module docstring)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
     format: Literal["mrta-interference-model/1"] = MODEL_FORMAT
     description: str = ""
     polynomial: CoefficientTable

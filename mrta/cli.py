@@ -13,12 +13,12 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
-import yaml
 from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
 from mrta_env.files import atomic_write
+from mrta_env.yaml_input import parse_yaml_value
 
 app = typer.Typer(
     add_completion=False,
@@ -45,10 +45,7 @@ def _parse_sets(sets: list[str]) -> dict[str, Any]:
         key, eq, value = item.partition("=")
         if not eq or not key.strip():
             raise UsageFailure(f"--set {item!r}: expected KEY=VALUE, e.g. --set tasks.deadline=900")
-        try:
-            out[key.strip()] = yaml.safe_load(value)
-        except yaml.YAMLError:
-            raise UsageFailure(f"--set {item!r}: the value is not valid YAML") from None
+        out[key.strip()] = parse_yaml_value(value, key.strip(), "--set value")
     return out
 
 
@@ -210,7 +207,8 @@ def compare(
     """Run an experiment's grid x policies x seeds; write results.csv, summary.md, figures/."""
     from mrta.compare import CompareError
     from mrta.compare import compare as run_compare
-    from mrta_env.config import ConfigError, load_experiment
+    from mrta.experiment import load_experiment
+    from mrta_env.config import ConfigError
 
     if backend not in ("local", "ray"):
         _fail(f"--backend {backend!r}: allowed: local, ray")
@@ -258,9 +256,14 @@ def reproduce(
 
 @app.command("fit-interference")
 def fit_interference_cmd(
-    out: Annotated[Path, typer.Option(help="Model file to write (YAML).")] = Path(
-        "configs/models/interference_default.yaml"
-    ),
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            help="Model file to write (YAML). Default: the shipped default model of a source "
+            "checkout (configs/models/interference_default.yaml, read by model=default); "
+            "required for an installed wheel."
+        ),
+    ] = None,
     ns: Annotated[str, typer.Option(help="Robot counts N, e.g. 1-8 or 1,2,4,8.")] = "1-8",
     distances: Annotated[
         str, typer.Option(help="Object-depot distances, comma-separated.")
@@ -278,8 +281,11 @@ def fit_interference_cmd(
     (eq. 7), and write an interference model file for `guerrero_oliver`."""
     from learning.interference import fit_interference, parse_int_list
     from mrta_env.config import ConfigError
+    from mrta_env.shipped import default_output
 
     try:
+        if out is None:
+            out = default_output("models", "interference_default", "--out")
         dists = [float(d) for d in distances.split(",") if d.strip()]
         if not dists:
             raise UsageFailure("--distances: give at least one distance")

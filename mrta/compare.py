@@ -1,7 +1,7 @@
 """Experiment sweeps: run an experiment's grid x policies x seeds, resumably, and summarise it.
 
 ``compare(experiment, out_dir)`` is what ``mrta compare EXPERIMENT`` runs. It expands
-an :class:`~mrta_env.config.ExperimentConfig` into :class:`Episode` objects (every grid point x
+an :class:`~mrta.experiment.ExperimentConfig` into :class:`Episode` objects (every grid point x
 every policy x every seed), runs them on a local process pool or as Ray tasks, and writes into
 ``out_dir``:
 
@@ -63,7 +63,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from mrta_env.config import ConfigError, ExperimentConfig, load_experiment, load_scenario
+from mrta.experiment import ExperimentConfig, load_experiment
+from mrta_env.config import ConfigError, load_scenario
 from mrta_env.files import atomic_write_bytes
 
 if TYPE_CHECKING:

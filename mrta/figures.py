@@ -43,7 +43,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from mrta.compare import _layout, ci95, grid_value_label, policy_labels, team_label
-from mrta_env.config import ConfigError, ExperimentConfig, load_experiment, load_scenario
+from mrta.experiment import ExperimentConfig, load_experiment
+from mrta_env.config import ConfigError, load_scenario
 from mrta_env.records import LATENESS_BINS
 
 if TYPE_CHECKING:

@@ -47,7 +47,7 @@ import numpy as np
 from scipy import stats
 
 from mrta.compare import ci95, compare, load_results, team_capacities
-from mrta_env.config import ExperimentConfig, load_experiment
+from mrta.experiment import ExperimentConfig, load_experiment
 from mrta_env.files import atomic_write_text
 
 __all__ = [

@@ -8,7 +8,6 @@
 from mrta_env.config import (
     ConfigError,
     ScenarioConfig,
-    load_experiment,
     load_scenario,
     preset_names,
 )
@@ -26,7 +25,6 @@ __all__ = [
     "Snapshot",
     "TaskView",
     "env",
-    "load_experiment",
     "load_scenario",
     "parallel_env",
     "preset_names",

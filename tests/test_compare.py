@@ -28,7 +28,8 @@ from mrta.compare import (
     run_episode,
     summarize,
 )
-from mrta_env.config import ConfigError, load_experiment
+from mrta.experiment import load_experiment
+from mrta_env.config import ConfigError
 
 #: 2 grid points x 2 policies x 2 seeds; light objects so tasks finish in a short episode
 SMALL = {

@@ -10,13 +10,12 @@ import pytest
 import yaml
 
 import mrta_env.config as config_module
+from mrta.experiment import ExperimentConfig, load_experiment
 from mrta_env.config import (
     CONFIG_DIR,
     ConfigError,
-    ExperimentConfig,
     ScenarioConfig,
     apply_overrides,
-    load_experiment,
     load_scenario,
     preset_names,
 )

@@ -87,7 +87,7 @@ def test_dynamic_claims():
 
 
 def test_quick_experiment_is_smaller():
-    from mrta_env.config import load_experiment
+    from mrta.experiment import load_experiment
 
     for name in ("interference", "priorities", "dynamic_assignment", "dynamic_assignment_comm"):
         full = load_experiment(name)

@@ -1,0 +1,159 @@
+"""The experiment schema: a sweep over a scenario (dotted overrides, a grid, explicit points),
+policies and seeds, validated in full before anything runs.
+
+``load_experiment`` checks the file itself and that every grid point gives a valid scenario;
+an error about a scenario key is reported under the experiment key that caused it
+(``grid.tasks.deadline``, ``points.1.robots``, ``set.world.ticks``).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Annotated, Any
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from mrta_env.config import (
+    MISSING,
+    ConfigError,
+    FieldErrors,
+    StrictModel,
+    load_scenario,
+    read_named,
+    validate,
+)
+from mrta_env.config_errors import shown
+from mrta_env.schema import Whole
+from mrta_env.shipped import shipped_names
+
+__all__ = ["PolicySpec", "ExperimentConfig", "load_experiment", "experiment_names"]
+
+#: largest seed (numpy's generators take any non-negative integer; CSV readers want int64)
+MAX_SEED = 2**63 - 1
+
+
+def _non_finite(value: Any, key: str) -> list[tuple[str, Any, str]]:
+    """Every nan / inf float inside ``value`` (lists and mappings searched), by dotted key."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return [(key, value, "must be a finite number (not nan or inf)")]
+    if isinstance(value, (list, tuple)):
+        return [e for i, v in enumerate(value) for e in _non_finite(v, f"{key}.{i}")]
+    if isinstance(value, Mapping):
+        return [e for k, v in value.items() for e in _non_finite(v, f"{key}.{k}")]
+    return []
+
+
+class PolicySpec(BaseModel):
+    """A policy of an experiment: a registered baseline name and its parameters."""
+
+    model_config = ConfigDict(extra="allow", frozen=True)
+    name: str
+
+    @property
+    def params(self) -> dict[str, Any]:
+        return dict(self.model_extra or {})
+
+
+class ExperimentConfig(StrictModel):
+    """A sweep: a scenario, a grid of dotted overrides, policies and seeds."""
+
+    name: Annotated[str, Field(min_length=1, max_length=200)]
+    description: str = ""
+    scenario: str
+    set: dict[str, Any] = {}
+    """Dotted overrides applied to the scenario before the grid."""
+    grid: dict[str, Annotated[list[Any], Field(min_length=1)]] = {}
+    points: list[dict[str, Any]] = []
+    """Explicit points (dotted overrides that vary together, e.g. robots and tasks), each
+    crossed with the grid."""
+    policies: Annotated[list[PolicySpec], Field(min_length=1)]
+    seeds: Annotated[list[Annotated[Whole, Field(ge=0, le=MAX_SEED)]], Field(min_length=1)]
+
+    @model_validator(mode="after")
+    def _checks(self) -> ExperimentConfig:
+        errors = []
+        for i, spec in enumerate(self.policies):
+            for k, v in spec.params.items():
+                errors += _non_finite(v, f"policies.{i}.{k}")
+        repeated = sorted({s for s in self.seeds if self.seeds.count(s) > 1})
+        if repeated:
+            errors.append(("seeds", repeated, "each seed may appear once (an episode per seed)"))
+        for key, values in self.grid.items():
+            twice = [v for i, v in enumerate(values) if v in values[:i]]
+            if twice:
+                errors.append((f"grid.{key}", values, f"{shown(twice[0])} is listed twice"))
+        if errors:
+            raise FieldErrors(errors)
+        return self
+
+    def grid_points(self) -> list[dict[str, Any]]:
+        """Every point × every combination of the grid, as dotted overrides (one empty dict
+        when there is neither)."""
+        keys = list(self.grid)
+        product = [
+            dict(zip(keys, combo, strict=True)) for combo in itertools.product(*self.grid.values())
+        ]
+        if not self.points:
+            return product
+        return [{**p, **g} for p in self.points for g in product]
+
+
+def experiment_names() -> list[str]:
+    """Names of the shipped experiments (``configs/experiments/*.yaml``)."""
+    return shipped_names("experiments")
+
+
+def load_experiment(experiment: str | Path | Mapping[str, Any]) -> ExperimentConfig:
+    """Build a validated :class:`ExperimentConfig`; every grid point must give a valid scenario."""
+    if isinstance(experiment, Mapping):
+        data, source = dict(experiment), "experiment"
+    else:
+        data, source = read_named(experiment, "experiments", "experiment")
+    exp = validate(ExperimentConfig, data, source)
+    try:
+        plain = load_scenario(exp.scenario)
+    except ConfigError as err:
+        raise ConfigError(source, _blame(err, {}, "scenario", exp.scenario)) from None
+    try:
+        base = load_scenario(plain, exp.set)
+    except ConfigError as err:
+        raise ConfigError(source, _blame(err, exp.set, "set", exp.set)) from None
+    errors: list[tuple[str, Any, str]] = []
+    for i, point in enumerate(exp.points or [{}]):
+        try:
+            at_point = load_scenario(base, point)
+        except ConfigError as err:
+            errors += [e for e in _blame(err, point, f"points.{i}", point) if e not in errors]
+            continue
+        for combo in ExperimentConfig.grid_points(exp.model_copy(update={"points": []})):
+            try:
+                load_scenario(at_point, combo)
+            except ConfigError as err:
+                errors += [e for e in _blame(err, combo, "grid", combo) if e not in errors]
+    if errors:
+        raise ConfigError(source, errors)
+    return exp
+
+
+def _blame(
+    err: ConfigError, overrides: Mapping[str, Any], prefix: str, value: Any
+) -> list[tuple[str, Any, str]]:
+    """Re-key a scenario's errors under the experiment key that caused them: ``<prefix>.<key>``
+    for the override the error is about, else ``prefix`` itself with ``value``."""
+    out = []
+    for key, val, why in err.errors:
+        related = [
+            k for k in overrides if key == k or key.startswith(f"{k}.") or k.startswith(f"{key}.")
+        ]
+        if not related and len(overrides) == 1:
+            related = list(overrides)  # e.g. a grid over world.arena that leaves the depot outside
+        detail = f"{key or '<top level>'}{'' if val is MISSING else f' = {shown(val)}'}: {why}"
+        if related:
+            k = max(related, key=len)
+            out.append((f"{prefix}.{k}", overrides[k], why if key == k else detail))
+        else:
+            out.append((prefix, value, why if key == prefix else detail))
+    return out
