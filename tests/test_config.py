@@ -682,3 +682,72 @@ def test_experiment_folder_name_is_a_path(tmp_path):
     with pytest.raises(ConfigError) as info:
         load_experiment(tmp_path / "none.yaml")
     assert only_error(info.value)[0] == "experiment"
+
+
+CONFIG_LAYER = ("config", "config_errors", "schema", "shipped", "yaml_input")
+
+
+@pytest.mark.parametrize("module", CONFIG_LAYER)
+def test_the_config_layer_imports_only_itself(module):
+    """config -> world -> env: the config modules import no other module of the project."""
+    import ast
+
+    path = Path(config_module.__file__).with_name(f"{module}.py")
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            names |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            names.add(node.module)
+    ours = {n for n in names if n.split(".")[0] in ("mrta_env", "baselines", "learning", "mrta")}
+    assert ours <= {f"mrta_env.{m}" for m in CONFIG_LAYER}, ours
+
+
+def test_the_experiment_schema_lives_in_the_application_layer():
+    assert not hasattr(config_module, "ExperimentConfig")
+    assert not hasattr(config_module, "load_experiment")
+    assert ExperimentConfig.__module__ == "mrta.experiment"
+
+
+def _numeric_leaves(node, path=""):
+    if isinstance(node, bool) or node is None or isinstance(node, str):
+        return
+    if isinstance(node, (int, float)):
+        yield path
+    elif isinstance(node, dict):
+        for k, v in node.items():
+            yield from _numeric_leaves(v, f"{path}.{k}" if path else k)
+    elif isinstance(node, (list, tuple)):
+        for i, v in enumerate(node):
+            yield from _numeric_leaves(v, f"{path}.{i}")
+
+
+_VARIANTS = {
+    "ring": {"tasks.spawn": {"mode": "ring", "distance": 200}, "world.comm_range": 50.0},
+    "fixed": {"tasks.spawn": {"mode": "fixed", "positions": [[100, 100]]}},
+}
+_LEAVES = sorted(
+    {
+        (variant, leaf)
+        for variant, overrides in _VARIANTS.items()
+        for leaf in _numeric_leaves(load_scenario("deadline", overrides).model_dump(mode="json"))
+    }
+)
+
+
+def test_every_number_of_the_schema_is_covered():
+    keys = {leaf for _, leaf in _LEAVES}
+    assert {"env.reward.weight", "behaviour.avoid_static_range", "world.arena.0"} <= keys
+    assert {"tasks.spawn.distance", "tasks.spawn.positions.0.1", "world.comm_range"} <= keys
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), -float("inf"), True])
+@pytest.mark.parametrize(("variant", "leaf"), _LEAVES, ids=["/".join(v) for v in _LEAVES])
+def test_no_number_of_the_schema_takes_nan_inf_or_a_boolean(variant, leaf, bad):
+    err = refused("deadline", {**_VARIANTS[variant], leaf: bad})
+    named = [(k, why) for k, _, why in err.errors if leaf == k or leaf.startswith(f"{k}.")]
+    assert named, err
+    if bad is True:
+        assert any("true/false" in why or "must be" in why for _, why in named), err
+    else:
+        assert any("finite" in why or "must be" in why for _, why in named), err
