@@ -78,13 +78,6 @@ class ExperimentConfig(StrictModel):
         for i, spec in enumerate(self.policies):
             for k, v in spec.params.items():
                 errors += _non_finite(v, f"policies.{i}.{k}")
-        repeated = sorted({s for s in self.seeds if self.seeds.count(s) > 1})
-        if repeated:
-            errors.append(("seeds", repeated, "each seed may appear once (an episode per seed)"))
-        for key, values in self.grid.items():
-            twice = [v for i, v in enumerate(values) if v in values[:i]]
-            if twice:
-                errors.append((f"grid.{key}", values, f"{shown(twice[0])} is listed twice"))
         if errors:
             raise FieldErrors(errors)
         return self

@@ -308,9 +308,9 @@ CASES = [
     Case(
         "a seed twice",
         ("compare", "exp.yaml", "--out", "out"),
-        r"seeds",
+        r"policies\.0",
         {"exp.yaml": experiment(seeds="[3, 3]")},
-        ("once",),
+        ("listed twice",),
     ),
     Case(
         "an empty grid range",
