@@ -33,6 +33,10 @@ __all__ = ["PolicySpec", "ExperimentConfig", "load_experiment", "experiment_name
 
 #: largest seed (numpy's generators take any non-negative integer; CSV readers want int64)
 MAX_SEED = 2**63 - 1
+#: most scenario points (explicit points x grid combinations): each is validated up front
+MAX_POINTS = 10_000
+#: most episodes (points x policies x seeds)
+MAX_RUNS = 1_000_000
 
 
 def _non_finite(value: Any, key: str) -> list[tuple[str, Any, str]]:
@@ -78,6 +82,18 @@ class ExperimentConfig(StrictModel):
         for i, spec in enumerate(self.policies):
             for k, v in spec.params.items():
                 errors += _non_finite(v, f"policies.{i}.{k}")
+        points = max(len(self.points), 1) * math.prod(len(v) for v in self.grid.values())
+        runs = points * len(self.policies) * len(self.seeds)
+        if points > MAX_POINTS:
+            errors.append(
+                ("grid", {k: len(v) for k, v in self.grid.items()},
+                 f"{points} scenario points (points x grid values); at most {MAX_POINTS}")
+            )  # fmt: skip
+        elif runs > MAX_RUNS:
+            errors.append(
+                ("seeds", len(self.seeds),
+                 f"{runs} episodes (points x policies x seeds); at most {MAX_RUNS}")
+            )  # fmt: skip
         if errors:
             raise FieldErrors(errors)
         return self

@@ -320,6 +320,29 @@ CASES = [
         ("at least 1",),
     ),
     Case(
+        "a grid of a million points",
+        ("compare", "exp.yaml", "--out", "out"),
+        r"grid",
+        {
+            "exp.yaml": experiment(
+                grid="{"
+                + ", ".join(
+                    f"behaviour.{k}: [{', '.join(str(i / 10) for i in range(1, 11))}]"
+                    for k in (
+                        "goal_gain",
+                        "avoid_robot_gain",
+                        "avoid_static_gain",
+                        "noise_gain",
+                        "avoid_robot_range",
+                        "avoid_static_range",
+                    )
+                )
+                + "}"
+            )
+        },
+        ("at most 10000",),
+    ),
+    Case(
         "an unknown experiment key",
         ("compare", "exp.yaml", "--out", "out"),
         r"repeats",
