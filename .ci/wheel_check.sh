@@ -5,7 +5,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-python -m pip wheel --no-deps -w "$work/dist" .
+# build from a copy of the tracked files: the check sees what a clone has, and the build leaves
+# nothing (build/, *.egg-info) in the checkout
+mkdir "$work/src"
+if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    git ls-files -z | xargs -0 cp --parents -t "$work/src"
+else
+    cp -r . "$work/src"
+fi
+python -m pip wheel --no-deps -w "$work/dist" "$work/src"
 wheel=$(ls "$work"/dist/mrta_env-*.whl)
 python -m venv "$work/venv"
 py="$work/venv/bin/python"

@@ -204,7 +204,7 @@ def test_unknown_key_is_named_with_the_allowed_keys(key, allowed):
             ["positions", "mode"],
             "distance",
         ),
-        ({"mode": "uniform", "radius": 3}, ["mode"], "distance"),
+        ({"mode": "uniform", "radius": 3}, ["mode", "depot_distance"], "positions"),
     ],
 )
 def test_unknown_spawn_key_lists_the_keys_of_that_mode(spawn, allowed, not_allowed):
@@ -725,6 +725,7 @@ def _numeric_leaves(node, path=""):
 _VARIANTS = {
     "ring": {"tasks.spawn": {"mode": "ring", "distance": 200}, "world.comm_range": 50.0},
     "fixed": {"tasks.spawn": {"mode": "fixed", "positions": [[100, 100]]}},
+    "band": {"tasks.spawn": {"mode": "uniform", "depot_distance": [100, 300]}},
 }
 _LEAVES = sorted(
     {
