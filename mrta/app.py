@@ -98,18 +98,16 @@ SEED_RANGE = in_range(0, SEED_MAX, SEED_RANGE_TEXT)
 
 
 def parse_sets(sets: list[str]) -> dict[str, Any]:
-    """``--set KEY=VALUE`` items (YAML values) as a mapping of dotted overrides."""
-    import yaml
+    """``--set KEY=VALUE`` items (YAML values, read with the bounded reader of
+    :mod:`mrta_env.yaml_input`) as a mapping of dotted overrides."""
+    from mrta_env.yaml_input import parse_yaml_value
 
     out: dict[str, Any] = {}
     for item in sets:
         key, eq, value = item.partition("=")
         if not eq or not key.strip():
             raise UsageFailure(f"--set {item!r}: expected KEY=VALUE, e.g. --set tasks.deadline=900")
-        try:
-            out[key.strip()] = yaml.safe_load(value)
-        except yaml.YAMLError:
-            raise UsageFailure(f"--set {item!r}: the value is not valid YAML") from None
+        out[key.strip()] = parse_yaml_value(value, key.strip(), "--set value")
     return out
 
 

@@ -55,6 +55,7 @@ import numpy as np
 from mrta.backends import BACKENDS, run_episode
 from mrta.cells import cell, plain
 from mrta.errors import CompareError
+from mrta.experiment import ExperimentConfig, load_experiment
 from mrta.grid import (
     SEED_COLUMN,
     Episode,
@@ -85,13 +86,7 @@ from mrta.results import (
 from mrta.stats import ci95
 from mrta.summary import main_metrics, summarize
 from mrta.teams import PAPER2_TEAMS, team_capacities, team_label
-from mrta_env.config import (
-    ConfigError,
-    ExperimentConfig,
-    ScenarioConfig,
-    load_experiment,
-    load_scenario,
-)
+from mrta_env.config import ConfigError, ScenarioConfig, load_scenario
 from mrta_env.files import (
     atomic_write_bytes,
     check_output_path,

@@ -40,11 +40,12 @@ from cycler import cycler
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from mrta.experiment import ExperimentConfig, load_experiment
 from mrta.labels import grid_value_label, policy_labels
 from mrta.results import layout
 from mrta.stats import ci95
 from mrta.teams import team_label
-from mrta_env.config import ConfigError, ExperimentConfig, load_experiment, load_scenario
+from mrta_env.config import ConfigError, load_scenario
 from mrta_env.files import atomic_write
 from mrta_env.papers import PAPER1_DISTANCES
 from mrta_env.records import LATENESS_BINS

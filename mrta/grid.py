@@ -9,7 +9,8 @@ from pathlib import Path
 from typing import Any
 
 from mrta.cells import cell
-from mrta_env.config import ConfigError, ExperimentConfig, load_experiment
+from mrta.experiment import ExperimentConfig, load_experiment
+from mrta_env.config import ConfigError
 
 __all__ = [
     "Episode",

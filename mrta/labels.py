@@ -7,9 +7,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from mrta.experiment import ExperimentConfig
 from mrta.results import layout
 from mrta.teams import team_label
-from mrta_env.config import ExperimentConfig
 
 if TYPE_CHECKING:
     import pandas as pd

@@ -30,8 +30,8 @@ from typing import Any
 
 from mrta.cells import plain
 from mrta.errors import CompareError
+from mrta.experiment import ExperimentConfig
 from mrta.results import INPUTS_FILE, SETTINGS_FILE
-from mrta_env.config import ExperimentConfig
 from mrta_env.files import atomic_write_bytes
 
 __all__ = ["reads", "inputs_record", "check_resume", "write_records"]

@@ -19,8 +19,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mrta.errors import CompareError
+from mrta.experiment import ExperimentConfig
 from mrta.grid import SEED_COLUMN, grid_columns
-from mrta_env.config import ExperimentConfig
 from mrta_env.files import OutputError
 
 if TYPE_CHECKING:

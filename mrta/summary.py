@@ -8,11 +8,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mrta.cells import cell
+from mrta.experiment import ExperimentConfig
 from mrta.grid import SEED_COLUMN, as_experiment
 from mrta.labels import fmt_value, grid_value_label, policy_labels
 from mrta.results import layout
 from mrta.stats import ci95
-from mrta_env.config import ConfigError, ExperimentConfig, load_scenario
+from mrta_env.config import ConfigError, load_scenario
 
 if TYPE_CHECKING:
     import pandas as pd

@@ -12,7 +12,6 @@ from mrta_env import actions  # noqa: F401  (KEEP, serve(slot), release(K))
 from mrta_env.config import (
     ConfigError,
     ScenarioConfig,
-    load_experiment,
     load_scenario,
     preset_names,
 )
@@ -34,7 +33,6 @@ __all__ = [
     "Snapshot",
     "TaskView",
     "env",
-    "load_experiment",
     "load_scenario",
     "parallel_env",
     "preset_names",

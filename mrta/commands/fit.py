@@ -22,9 +22,14 @@ MAX_TICKS = 10**8
 
 @app.command("fit-interference")
 def fit_interference_cmd(
-    out: Annotated[Path, typer.Option(help="Model file to write (YAML).")] = Path(
-        "configs/models/interference_default.yaml"
-    ),
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            help="Model file to write (YAML). Default: the shipped default model of a source "
+            "checkout (configs/models/interference_default.yaml, read by model=default); "
+            "required for an installed wheel."
+        ),
+    ] = None,
     ns: Annotated[str, typer.Option(help="Robot counts N, e.g. 1-8 or 1,2,4,8.")] = "1-8",
     distances: Annotated[
         str, typer.Option(help="Object-depot distances, comma-separated.")
@@ -44,8 +49,11 @@ def fit_interference_cmd(
     (eq. 7), and write an interference model file for `guerrero_oliver`."""
     from learning.interference import fit_interference
     from mrta_env.config import load_scenario
+    from mrta_env.shipped import default_output
 
     with user_errors("--out"):
+        if out is None:
+            out = default_output("models", "interference_default", "--out")
         n_list = parse_int_list(ns, "--ns", 1, MAX_ROBOTS, max_count=MAX_ROBOTS)
         seed_list = parse_int_list(seeds, "--seeds", 0, 2**63 - 1, max_count=MAX_SEEDS)
         dists = parse_float_list(distances, "--distances", 0.0, MAX_DISTANCE)

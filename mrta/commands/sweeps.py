@@ -35,7 +35,7 @@ def compare(
 ) -> None:
     """Run an experiment's grid x policies x seeds; write results.csv, summary.md, figures/."""
     from mrta.compare import compare as run_compare
-    from mrta_env.config import load_experiment
+    from mrta.experiment import load_experiment
 
     if backend not in ("local", "ray"):
         fail(f"--backend {backend!r}: allowed: local, ray")
