@@ -1,7 +1,9 @@
 name: deadline
 description: >
   Paper 1 §6: 10 robots (C=2, V=3) transport 3 objects of weight 40 to the depot before a
-  deadline (900 / 1200 / 1500 ticks in the paper's sweep); objects known; 35000 ticks.
+  deadline (900 / 1200 / 1500 ticks in the paper's sweep); objects known; 35000 ticks. The
+  world is the one calibrated to Table 1 (docs/interference.md); objects appear 138-200 du
+  from the depot (inferred).
 world:
   arena: [600, 400]
   ticks: 35000
@@ -20,7 +22,10 @@ tasks:
   weight: 40
   deadline: 1200
   priority: 1
-  spawn: {mode: uniform}
+  # inferred, not stated by the paper: objects inside §5.1's range of distances, in the band
+  # [138, 200] du where the auction without interference meets the paper's 63.4% at DL 1200
+  # (the paper's 557 objects in 4 runs are out of reach: docs/reproduction.md says why)
+  spawn: {mode: uniform, depot_distance: [138, 200]}
   respawn: true
   size: 5.5
 env:
