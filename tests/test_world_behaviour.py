@@ -273,3 +273,18 @@ def test_loss_grows_with_group_size_near_the_depot():
     assert ratio[2] < 1.0
     assert ratio[2] - ratio[4] > 0.03, ratio
     assert ratio[4] - ratio[8] > 0.05, ratio
+
+
+def test_uniform_spawn_band_keeps_every_object_in_its_distances():
+    # the deadline preset's objects appear 138-200 du from the depot, respawns included
+    env = mrta_env.parallel_env("deadline", **{"world.ticks": 6000})
+    env.reset(seed=3)
+    policy = baselines.make("greedy_nearest")
+    policy.reset(env)
+    while env.agents:
+        env.step(policy.act(env))
+    world = env.unwrapped.world
+    recs = world.task_records + [r for r in world.current if r is not None]
+    assert len(recs) > 10
+    d = [r.depot_distance for r in recs]
+    assert 138.0 <= min(d) and max(d) <= 200.0
