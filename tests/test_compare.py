@@ -405,8 +405,8 @@ def test_episodes_are_the_full_product_with_stable_keys():
 EXPERIMENTS = {
     "interference": 8 * 7 * 1 * 3,
     "deadline_auction": 3 * 4 * 16,  # 3 deadlines x 2 interference terms x 2 readings x 16 seeds
-    "priorities": 4 * 10 * 8,
-    "priorities_by_priority": 1 * 10 * 8,
+    "priorities": 4 * 10 * 12,
+    "priorities_by_priority": 1 * 10 * 16,
     "dynamic_assignment": None,  # a grid or, with `points`, the diagonal: checked below
     "dynamic_assignment_comm": 14 * 1 * 3,
 }
@@ -438,7 +438,7 @@ def test_shipped_experiments_validate(name):
     if name == "priorities":
         teams = [
             sorted(g["load_capacity"] for g in e.overrides["robots"] for _ in range(g["count"]))
-            for e in eps[:: 10 * 8]
+            for e in eps[:: 10 * 12]
         ]
         assert teams == [[3, 3, 3, 3, 3], [1, 1, 1, 1, 11], [1, 1, 3, 5, 5], [1, 2, 3, 4, 5]]
         assert {(e.param_dict["threshold"], e.param_dict["preemption"]) for e in eps} == {

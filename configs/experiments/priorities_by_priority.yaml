@@ -22,5 +22,6 @@ policies:
   - {name: threshold_priority, threshold: 4, preemption: true}
   - {name: threshold_priority, threshold: 6, preemption: true}
   - {name: threshold_priority, threshold: 8, preemption: true}
-# 8 runs per cell: enough for each claim's test (the verdicts state their n)
-seeds: [0, 1, 2, 3, 4, 5, 6, 7]
+# 16 runs per cell (raised from 8, where the priority-5 gap had p = 0.06 over 40 pairs; the
+# verdicts state their n)
+seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]
