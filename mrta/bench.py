@@ -35,8 +35,6 @@ from typing import Any
 
 import numpy as np
 
-from mrta_env import kernel as kn
-
 __all__ = [
     "run_benchmarks",
     "format_report",
@@ -146,22 +144,21 @@ def machine_info() -> dict[str, Any]:
 
 
 def _allocate_nearest(world: Any) -> int:
-    """The item-1 driver: every robot flagged ``RNEEDS`` serves its nearest servable task
-    (``world.can_serve()``); a robot with none is left as it is. Clears the flags; returns
-    how many robots were assigned."""
-    RI = world.RI
-    needs = np.flatnonzero(RI[:, kn.RNEEDS])
+    """The item-1 driver: every robot that needs a decision (``world.take_decision_flags()``,
+    which clears the flags) serves its nearest servable task (``world.can_serve()``); a robot
+    with none is left as it is. Returns how many robots were assigned."""
+    needs = np.flatnonzero(world.take_decision_flags())
     if needs.size == 0:
         return 0
     ok = world.can_serve()[needs]
-    dx = world.RF[needs, kn.RX][:, None] - world.TF[None, :, kn.TX]
-    dy = world.RF[needs, kn.RY][:, None] - world.TF[None, :, kn.TY]
+    robots, tasks = world.positions[needs], world.task_positions
+    dx = robots[:, 0][:, None] - tasks[None, :, 0]
+    dy = robots[:, 1][:, None] - tasks[None, :, 1]
     d2 = np.where(ok, dx * dx + dy * dy, np.inf)
     best = np.argmin(d2, axis=1)
     has = ok.any(axis=1)
     for i, k in zip(needs[has].tolist(), best[has].tolist(), strict=True):
         world.assign(i, k)
-    RI[needs, kn.RNEEDS] = 0
     return int(has.sum())
 
 

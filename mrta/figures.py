@@ -45,6 +45,7 @@ from mrta.labels import grid_value_label, policy_labels
 from mrta.results import layout
 from mrta.stats import ci95
 from mrta.teams import team_label
+from mrta_env import task_kinds
 from mrta_env.config import ConfigError, load_scenario
 from mrta_env.files import atomic_write
 from mrta_env.papers import PAPER1_DISTANCES
@@ -559,7 +560,7 @@ def _with_n(df: pd.DataFrame, ctx: _Ctx) -> pd.DataFrame | None:
 def fig_distance_vs_n(df: pd.DataFrame, ctx: _Ctx) -> list[Path]:
     """Paper 3, Fig. 1: total / mean / min / max robot distance against n, per policy."""
     ys = ["distance_total", "distance_mean", "distance_min", "distance_max"]
-    rows = _with_n(df, ctx) if ctx.kind == "visit" else None
+    rows = _with_n(df, ctx) if task_kinds.get(ctx.kind).one_on_one else None
     if rows is None or not _varies(rows, "_n") or not all(y in rows.columns for y in ys):
         return []
     names = ["(a) total distance", "(b) mean distance", "(c) min distance", "(d) max distance"]
@@ -579,7 +580,7 @@ def fig_distance_vs_n(df: pd.DataFrame, ctx: _Ctx) -> list[Path]:
 
 def fig_iterations_vs_n(df: pd.DataFrame, ctx: _Ctx) -> list[Path]:
     """Paper 3, Fig. 2d (here for every swept comm setting): iterations against n."""
-    rows = _with_n(df, ctx) if ctx.kind == "visit" else None
+    rows = _with_n(df, ctx) if task_kinds.get(ctx.kind).one_on_one else None
     if rows is None or not _varies(rows, "_n") or "iterations" not in rows.columns:
         return []
     paths = []

@@ -13,6 +13,7 @@ from mrta.grid import SEED_COLUMN, as_experiment
 from mrta.labels import fmt_value, grid_value_label, policy_labels
 from mrta.results import layout
 from mrta.stats import ci95
+from mrta_env import task_kinds
 from mrta_env.config import ConfigError, load_scenario
 
 if TYPE_CHECKING:
@@ -20,25 +21,9 @@ if TYPE_CHECKING:
 
 __all__ = ["MAIN_METRICS", "main_metrics", "summarize"]
 
-#: metrics shown by :func:`summarize`, by task kind (those undefined in every row are left out)
-MAIN_METRICS = {
-    "transport": (
-        "tasks_finished",
-        "weight_delivered",
-        "deadline_met_rate",
-        "mean_time_to_finish",
-        "interference_ratio",
-        "distance_total",
-    ),
-    "visit": (
-        "tasks_finished",
-        "distance_total",
-        "distance_mean",
-        "distance_min",
-        "distance_max",
-        "iterations",
-    ),
-}
+#: metrics shown by :func:`summarize`, by task kind (those undefined in every row are left
+#: out); each kind declares them in :mod:`mrta_env.task_kinds`
+MAIN_METRICS = {name: kind.main_metrics for name, kind in task_kinds.KINDS.items()}
 _PRIORITY_METRICS = tuple(f"mean_time_to_finish_p{p}" for p in range(1, 6))
 
 
@@ -46,13 +31,13 @@ def _scenario_kind(exp: ExperimentConfig) -> str:
     try:
         return load_scenario(exp.scenario, exp.set).tasks.kind
     except ConfigError:
-        return "transport"
+        return task_kinds.DEFAULT
 
 
 def main_metrics(df: pd.DataFrame, exp: ExperimentConfig | None) -> list[str]:
     """The metrics :func:`summarize` shows: the task kind's main ones defined somewhere in ``df``."""
-    kind = _scenario_kind(exp) if exp is not None else "transport"
-    return [m for m in MAIN_METRICS[kind] if m in df.columns and df[m].notna().any()]
+    kind = task_kinds.get(_scenario_kind(exp) if exp is not None else task_kinds.DEFAULT)
+    return [m for m in kind.main_metrics if m in df.columns and df[m].notna().any()]
 
 
 def _fmt_number(v: float, hw: float | None = None) -> str:

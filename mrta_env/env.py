@@ -11,7 +11,7 @@
 | Action values      | Discrete(K + 2), K = ``tasks.count``                          |
 | Observation shape  | Dict(observation=(D,), action_mask=(K + 2,)) or flat (D + K + 2,) |
 | Observation values | observation in [-1, 1] (per-field bounds below), mask in {0, 1} |
-| State shape        | (n * 6 + K * 7 + 1,)                                          |
+| State shape        | <state size>                                                  |
 
 Robots carry objects (tasks) to the depot before deadlines; several robots serving one object
 form a coalition, and physical interference between them emerges from the physics. The
@@ -47,33 +47,10 @@ is applied. Unknown or missing agent keys always raise.
 ``observation: flat`` gives one ``Box(D + K + 2,)`` with the mask appended (for SuperSuit/SB3)
 and, as PettingZoo's flat envs do, the mask again in ``infos[agent]["action_mask"]`` (int8), where
 ``TerminateIllegalWrapper``, TorchRL and MaskablePPO look for it.
-With K task slots and M = ``env.nearby_robots``, D = 15 + K + 10 K + 4 M:
+With K task slots and M = ``env.nearby_robots``, D = <observation size>
+(the table is written from the field tables of :mod:`mrta_env.observe`):
 
-| index              | field                                                        | range   |
-|--------------------|--------------------------------------------------------------|---------|
-| 0, 1               | own position x / W, y / H                                    | [0, 1]  |
-| 2, 3               | own velocity / own speed V_i (clipped)                       | [-1, 1] |
-| 4                  | load capacity C_i / the team's largest                       | [0, 1]  |
-| 5                  | speed V_i / the team's largest                               | [0, 1]  |
-| 6                  | carried load / C_i                                           | [0, 1]  |
-| 7 .. 11            | status one-hot: idle, to_task, loading, to_depot, unloading  | {0, 1}  |
-| 12 .. 12+K-1       | assignment one-hot over the K slots (all 0 = none)           | {0, 1}  |
-| 12+K, 13+K         | depot position relative to the robot, dx / W, dy / H         | [-1, 1] |
-| 14+K               | episode time elapsed, tick / ``world.ticks``                 | [0, 1]  |
-| then per slot k (10 each; all 0 if the robot does not know the task):                     |||
-| +0                 | known (task present and known to this robot)                 | {0, 1}  |
-| +1, +2             | task position relative to the robot, dx / W, dy / H          | [-1, 1] |
-| +3                 | remaining weight at the object / its weight                  | [0, 1]  |
-| +4                 | time to deadline / deadline (1 without deadline, < 0 late)   | [-1, 1] |
-| +5                 | priority / 5                                                 | [0, 1]  |
-| +6                 | coalition size (robots assigned) / n                         | [0, 1]  |
-| +7                 | object-depot distance / arena diagonal                       | [0, 1]  |
-| +8                 | robot-object distance / arena diagonal                       | [0, 1]  |
-| +9                 | assigned to this robot                                       | {0, 1}  |
-| then per nearby robot j (4 each, nearest first, 0-padded):                                |||
-| +0, +1             | position relative to the robot, dx / W, dy / H               | [-1, 1] |
-| +2                 | its load / its capacity                                      | [0, 1]  |
-| +3                 | serves the same task                                         | {0, 1}  |
+<observation table>
 
 ### Step modes
 
@@ -118,7 +95,6 @@ with the same actions, also while robots are in contact: see :meth:`World.__gets
 
 from __future__ import annotations
 
-import functools
 import reprlib
 from typing import Any
 
@@ -133,7 +109,6 @@ try:
 except ImportError:  # PettingZoo < 1.25 names the class agent_selector
     from pettingzoo.utils import agent_selector as AgentSelector
 
-from mrta_env import kernel as kn
 from mrta_env import observe as ob
 from mrta_env.config import ScenarioConfig, load_scenario
 from mrta_env.registration import env_name
@@ -142,9 +117,15 @@ from mrta_env.world import World
 
 __all__ = ["AgentKeyError", "MRTAAECEnv", "MRTAParallelEnv", "parallel_env", "raw_env", "env"]
 
-N_SELF, N_TASK, N_NEAR = ob.N_SELF, ob.N_TASK, ob.N_NEAR
-N_STATE_ROBOT = 6
-N_STATE_TASK = 7
+# the docstring's observation table and sizes come from the field tables of mrta_env.observe
+__doc__ = (
+    __doc__.replace("<observation table>", ob.docstring_table())
+    .replace("<observation size>", ob.dim_formula())
+    .replace(
+        "<state size>        ",
+        f"(n * {len(ob.STATE_ROBOT)} + K * {len(ob.STATE_TASK)} + 1,)",
+    )
+)
 
 
 class AgentKeyError(KeyError, ValueError):
@@ -207,18 +188,7 @@ class MRTAParallelEnv(ParallelEnv):
 
     def _build_spaces(self) -> None:
         K, M = self.K, self.M
-        low = np.zeros(self._obs_dim, dtype=np.float32)
-        high = np.ones(self._obs_dim, dtype=np.float32)
-        low[2:4] = -1
-        low[12 + K : 14 + K] = -1
-        base = N_SELF + K
-        for k in range(K):
-            o = base + N_TASK * k
-            low[o + 1 : o + 3] = -1
-            low[o + 4] = -1
-        base += N_TASK * K
-        for j in range(M):
-            low[base + N_NEAR * j : base + N_NEAR * j + 2] = -1
+        low, high = ob.bounds(K, M)
         obs_box = gymnasium.spaces.Box(low, high, dtype=np.float32)
         mask_box = gymnasium.spaces.Box(0, 1, (K + 2,), dtype=np.int8)
         if self.config.env.observation == "flat":
@@ -232,12 +202,8 @@ class MRTAParallelEnv(ParallelEnv):
                 {"observation": obs_box, "action_mask": mask_box}
             )
         self._act_space = gymnasium.spaces.Discrete(K + 2)
-        n_state = self.n * N_STATE_ROBOT + K * N_STATE_TASK + 1
-        s_low = np.zeros(n_state, np.float32)
-        s_low[self.n * N_STATE_ROBOT :: 1] = -1
-        self.state_space = gymnasium.spaces.Box(
-            s_low, np.ones(n_state, np.float32), dtype=np.float32
-        )
+        s_low, s_high = ob.state_bounds(self.n, K)
+        self.state_space = gymnasium.spaces.Box(s_low, s_high, dtype=np.float32)
 
     def observation_space(self, agent: str) -> gymnasium.Space:
         self._check_agent(agent)
@@ -271,8 +237,7 @@ class MRTAParallelEnv(ParallelEnv):
         self._delivered = 0
         self._n_records = 0
         self._distance = 0.0
-        needs = self.world.RI[:, kn.RNEEDS].astype(bool)
-        self.world.RI[:, kn.RNEEDS] = 0
+        needs = self.world.take_decision_flags()
         obs = self._observations()
         infos = self._infos(needs, 0, np.zeros(self.n, np.int64))
         if self.render_mode == "human":
@@ -336,8 +301,7 @@ class MRTAParallelEnv(ParallelEnv):
             world.record_coalitions()
         self._cycles += 1
         reward = self._reward()
-        needs = world.RI[:, kn.RNEEDS].astype(bool)
-        world.RI[:, kn.RNEEDS] = 0
+        needs = world.take_decision_flags()
         terminated = world.done
         truncated = world.tick >= self.config.world.ticks or (
             self.max_cycles is not None and self._cycles >= self.max_cycles
@@ -358,7 +322,7 @@ class MRTAParallelEnv(ParallelEnv):
         r = self.config.env.reward
         world = self.world
         delivered = world.weight_delivered
-        dist = float(world.RF[:, kn.RDIST].sum())
+        dist = world.total_distance()
         total = r.weight * (delivered - self._delivered) - r.distance * (dist - self._distance)
         for rec in world.task_records[self._n_records :]:
             ratio = rec.lateness_ratio
@@ -379,10 +343,7 @@ class MRTAParallelEnv(ParallelEnv):
         prm = self._obs_prm
         prm[ob.OTIME] = world.tick / self.config.world.ticks
         prm[ob.ONOW] = world.tick
-        ob.observe(
-            world.RF, world.RI, world.TF, world.TI, world.known, world.coalition_sizes(), prm,
-            self.M, self._obs_buf, self._mask_buf,
-        )  # fmt: skip
+        world.observe(prm, self.M, self._obs_buf, self._mask_buf)
         obs = self._obs_buf.copy()
         self._mask = self._mask_buf.copy()  # private: step() validates against it
         mask = self._public_mask = self._mask.copy()  # handed out: clients may edit it
@@ -417,38 +378,7 @@ class MRTAParallelEnv(ParallelEnv):
         time to deadline, priority/5, coalition/n), then tick/ticks."""
         if self.world is None:
             raise RuntimeError("state() called before reset()")
-        world = self.world
-        RF, RI, TF, TI = world.RF, world.RI, world.TF, world.TI
-        W, H = world.width, world.height
-        r = np.stack(
-            [
-                RF[:, kn.RX] / W,
-                RF[:, kn.RY] / H,
-                RI[:, kn.RLOAD] / RI[:, kn.RCAP],
-                RI[:, kn.RSTATUS] / 4.0,
-                (RI[:, kn.RASSIGN] + 1) / self.K,
-                RF[:, kn.RSPEED] / self._speed_max,
-            ],
-            axis=1,
-        )
-        deadline = TI[:, kn.TDEADLINE]
-        age = world.tick - TI[:, kn.TAPPEAR]
-        t = np.stack(
-            [
-                TI[:, kn.TACTIVE].astype(float),
-                TF[:, kn.TX] / W,
-                TF[:, kn.TY] / H,
-                TI[:, kn.TREMAIN] / np.maximum(TI[:, kn.TWEIGHT], 1),
-                np.clip(
-                    np.where(deadline > 0, (deadline - age) / np.maximum(deadline, 1), 1.0), -1, 1
-                ),
-                TI[:, kn.TPRIO] / 5.0,
-                world.coalition_sizes() / self.n,
-            ],
-            axis=1,
-        )
-        s = np.concatenate([r.ravel(), t.ravel(), [world.tick / self.config.world.ticks]])
-        return s.astype(np.float32)  # in bounds by construction (time to deadline clipped)
+        return self.world.state_vector(self._speed_max)
 
     # ------------------------------------------------------------------ extras
 
@@ -637,14 +567,14 @@ def raw_env(
     return MRTAAECEnv(parallel_env(scenario, render_mode, max_cycles, **overrides))
 
 
-@functools.wraps(raw_env)
 def env(
     scenario: str | ScenarioConfig | dict = "deadline",
     render_mode: str | None = None,
     max_cycles: int | None = None,
     **overrides: Any,
-):
-    """The AEC env with PettingZoo's standard wrappers (order enforcing, bounds checks)."""
+) -> AECEnv:
+    """The AEC env (not a ParallelEnv) with PettingZoo's standard wrappers (order enforcing,
+    bounds checks)."""
     e = raw_env(scenario, render_mode, max_cycles, **overrides)
     e = wrappers.AssertOutOfBoundsWrapper(e)
     return wrappers.OrderEnforcingWrapper(e)

@@ -1,101 +1,270 @@
 """The per-tick kernel of the world: robot state machine, sensing and motor schemas.
 
 Everything the world does once per tick that is not physics happens in :func:`tick`, one numba
-call over packed arrays (column indices below), so that a tick costs little more than pymunk's
-own ``space.step``. The Python side (:mod:`mrta_env.world`) handles the rare events the kernel
-reports: a task finished (records, respawn), a robot freed, a task seen.
+call over packed arrays, so that a tick costs little more than pymunk's own ``space.step``. The
+Python side (:mod:`mrta_env.world`) handles the rare events the kernel reports: a task finished
+(records, respawn), a robot freed, a task seen. docs/world.md describes a tick step by step,
+the trip cycle and the Arkin motor schemas.
 
-Low-level behaviour is Arkin-style motor schemas, each a vector in units of the
-robot's top speed, summed and clipped to ``V_i``:
-
-* move-to-goal: unit vector to the goal (object, depot or exploration waypoint), ``goal_gain``;
-* avoid-robots: ``avoid_robot_gain * (R - d) / R`` away from every robot within
-  ``R = avoid_robot_range * r_i``;
-* avoid-static: ``avoid_static_gain * (R - d) / R`` away from walls, non-goal objects and the
-  depot (when not going there) within ``R = avoid_static_range`` of the robot's edge;
-* noise: a random vector of length ``noise_gain``, renewed every ``noise_period`` ticks
-  (persistent, so robots leave deadlocks).
+The column tables below (:class:`RobotFloat`, :class:`RobotInt`, :class:`TaskFloat`,
+:class:`TaskInt`, :class:`Param`, :class:`Flag`) are the one description of those arrays: the
+world sizes them with ``len(table)``, and only :mod:`~mrta_env.kernel`,
+:mod:`~mrta_env.world`, :mod:`~mrta_env.observe` and :mod:`~mrta_env.snapshot` index them.
+(numba compiles the columns into every module that reads them and checks only each module's
+own source for changes: after changing a table, clear ``__pycache__``.)
 """
 
 from __future__ import annotations
 
+from enum import IntEnum, auto
+
 import numpy as np
 from numba import njit
 
-# robot statuses
-IDLE, TO_TASK, LOADING, TO_DEPOT, UNLOADING = 0, 1, 2, 3, 4
-STATUS_NAMES = ("idle", "to_task", "loading", "to_depot", "unloading")
+__all__ = [
+    "Status",
+    "STATUS_NAMES",
+    "RobotFloat",
+    "RobotInt",
+    "TaskFloat",
+    "TaskInt",
+    "Param",
+    "Flag",
+    "EV_FREE",
+    "EV_FINISH",
+    "EV_SEEN",
+    "tick",
+]
 
-# robot float columns
-RX, RY, RVX, RVY, RPX, RPY, RNX, RNY, RWX, RWY, RRAD, RSPEED, RDIST = range(13)
-N_RF = 13
-# robot int columns
-(
-    RSTATUS,
-    RASSIGN,
-    RLOAD,
-    RLOADSLOT,
-    RCAP,
-    RNEEDS,
-    RT_LOAD,
-    RT_UNLOAD,
-    RT_MOVE,
-    RT_BLOCK,
-    RCONTACTS,
-    RINCONTACT,
-    RT_IDLE,
-) = range(13)
-N_RI = 13
-# task float columns
-TX, TY, TSIZE = range(3)
-N_TF = 3
-# task int columns
-(
-    TACTIVE,
-    TWEIGHT,
-    TREMAIN,
-    TDELIV,
-    TPRIO,
-    TDEADLINE,
-    TAPPEAR,
-    TFOUND,
-    TSERVED,
-    TFINISHED,
-    TUID,
-    TDEPART,
-) = range(12)
-N_TI = 12
-# parameters
-(
-    PW,
-    PH,
-    PDX,
-    PDY,
-    PDR,
-    PREACH,
-    PGOAL,
-    PAVR,
-    PAVR_RANGE,
-    PAVS,
-    PAVS_RANGE,
-    PSENSE,
-    PKNOWN,
-    PVISIT,
-    PCOLL,
-    PCELL,
-    PWANDER,
-    PPERFECT,
-) = range(18)
-N_P = 18
 
+class Columns(IntEnum):
+    """The columns of one packed array, numbered from 0 in the order they are declared."""
+
+    @staticmethod
+    def _generate_next_value_(name: str, start: int, count: int, last_values: list) -> int:
+        return count
+
+
+class Status(IntEnum):
+    """A robot's place in the trip cycle (column :attr:`RobotInt.STATUS`)."""
+
+    IDLE = 0
+    TO_TASK = 1
+    LOADING = 2
+    TO_DEPOT = 3
+    UNLOADING = 4
+
+
+#: status names as the snapshot spells them (``Status.TO_TASK`` -> ``"to_task"``)
+STATUS_NAMES: tuple[str, ...] = tuple(s.name.lower() for s in Status)
+
+
+class RobotFloat(Columns):
+    """Float columns of the robot array ``RF`` (one row per robot)."""
+
+    X = auto()  # position (du)
+    Y = auto()
+    VX = auto()  # commanded velocity (du/tick)
+    VY = auto()
+    PREV_X = auto()  # position at the previous tick (odometry, neighbour grid)
+    PREV_Y = auto()
+    NOISE_X = auto()  # persistent noise vector (units of the top speed)
+    NOISE_Y = auto()
+    WAYPOINT_X = auto()  # exploration waypoint (x < 0: none yet)
+    WAYPOINT_Y = auto()
+    RADIUS = auto()
+    SPEED = auto()  # top speed V_i (du/tick)
+    DISTANCE = auto()  # odometry: distance travelled (du)
+
+
+class RobotInt(Columns):
+    """Integer columns of the robot array ``RI`` (one row per robot)."""
+
+    STATUS = auto()  # a Status
+    TASK = auto()  # the task slot it serves (-1: none)
+    LOAD = auto()  # weight carried
+    LOAD_SLOT = auto()  # the slot the carried weight comes from (-1: none)
+    CAPACITY = auto()  # load capacity C_i
+    NEEDS_DECISION = auto()  # 1: freed, or saw a new task, since the flags were last taken
+    TICKS_LOADING = auto()
+    TICKS_UNLOADING = auto()
+    TICKS_MOVING = auto()
+    TICKS_BLOCKED = auto()  # commanded to move but hardly moved
+    CONTACTS = auto()  # number of contacts begun with other robots
+    IN_CONTACT = auto()  # 1: touching another robot now
+    TICKS_IDLE = auto()
+
+
+class TaskFloat(Columns):
+    """Float columns of the task array ``TF`` (one row per task slot)."""
+
+    X = auto()
+    Y = auto()
+    SIZE = auto()  # half side of the object's square (du)
+
+
+class TaskInt(Columns):
+    """Integer columns of the task array ``TI`` (one row per task slot)."""
+
+    ACTIVE = auto()  # 1: an object is present in the slot
+    WEIGHT = auto()
+    REMAINING = auto()  # weight still lying at the object
+    DELIVERED = auto()  # weight unloaded at the depot
+    PRIORITY = auto()
+    DEADLINE = auto()  # ticks after appearance (-1: none)
+    APPEAR = auto()  # tick it appeared
+    FOUND = auto()  # tick the team first saw it (-1: not yet)
+    SERVED = auto()  # tick a robot first took from it (-1: not yet)
+    FINISHED = auto()  # 1: finished this tick, for the world to record
+    UID = auto()  # changes whenever the slot holds a new object
+    IN_TRANSIT = auto()  # weight loaded by robots and not yet unloaded
+
+
+class Param(Columns):
+    """The kernel's float parameters ``P``, fixed for an episode."""
+
+    WIDTH = auto()
+    HEIGHT = auto()
+    DEPOT_X = auto()
+    DEPOT_Y = auto()
+    DEPOT_RADIUS = auto()
+    REACH = auto()  # how close (edge to edge) a robot must be to load or unload
+    GOAL_GAIN = auto()
+    AVOID_ROBOT_GAIN = auto()
+    AVOID_ROBOT_RANGE = auto()  # multiples of the robot's radius
+    AVOID_STATIC_GAIN = auto()
+    AVOID_STATIC_RANGE = auto()  # du from the robot's edge
+    SENSOR_RANGE = auto()
+    GRID_CELL = auto()  # side of a neighbour-grid cell (>= the largest avoidance range)
+    WAYPOINT_REACH = auto()  # an exploring robot this close to its waypoint draws a new one
+
+
+class Flag(Columns):
+    """The kernel's boolean switches ``F``, fixed for an episode."""
+
+    COLLISIONS = auto()  # physical robots (pymunk); else points the kernel moves itself
+    KNOWN_TASKS = auto()  # every robot knows every task; else robots sense and explore
+    PERFECT_COMM = auto()  # a robot that senses a task tells every robot at once
+    FINISH_ON_REACH = auto()  # a task is done when its robot reaches it (task kind)
+    SOLID_TASKS = auto()  # objects are obstacles robots avoid (task kind)
+
+
+#: event bits returned by :func:`tick`
 EV_FREE, EV_FINISH, EV_SEEN = 1, 2, 4
+
+
+# ------------------------------------------------------------------------------- geometry
 
 
 @njit(cache=True, fastmath=False)
 def _edge_dist_box(x: float, y: float, r: float, ox: float, oy: float, s: float) -> float:
+    """Distance from the edge of a disc (x, y, r) to the square of half side s at (ox, oy)."""
     dx = max(abs(x - ox) - s, 0.0)
     dy = max(abs(y - oy) - s, 0.0)
     return np.sqrt(dx * dx + dy * dy) - r
+
+
+@njit(cache=True)
+def _cell_of(x: float, y: float, cell: float, ncx: int, ncy: int) -> tuple[int, int]:
+    """The neighbour-grid cell of point (x, y), clamped to the grid."""
+    cx = min(max(int(x / cell), 0), ncx - 1)
+    cy = min(max(int(y / cell), 0), ncy - 1)
+    return cx, cy
+
+
+# ------------------------------------------------------------------------- 1. positions
+
+
+@njit(cache=True)
+def _clear_grid(RF: np.ndarray, grid_head: np.ndarray, cell: float) -> None:
+    """Empty the grid cells filled last tick (from last tick's positions, still in PREV_X/Y)."""
+    ncx, ncy = grid_head.shape[0], grid_head.shape[1]
+    for i in range(RF.shape[0]):
+        cx, cy = _cell_of(RF[i, RobotFloat.PREV_X], RF[i, RobotFloat.PREV_Y], cell, ncx, ncy)
+        grid_head[cx, cy] = -1
+
+
+@njit(cache=True)
+def _update_odometry(
+    RF: np.ndarray, RI: np.ndarray, body_pos: np.ndarray, body_stride: int, collisions: bool
+) -> None:
+    """Positions (from physics when robots collide), odometry and the time budget counters."""
+    for i in range(RF.shape[0]):
+        if collisions:
+            RF[i, RobotFloat.X] = body_pos[i * body_stride]
+            RF[i, RobotFloat.Y] = body_pos[i * body_stride + 1]
+        mx = RF[i, RobotFloat.X] - RF[i, RobotFloat.PREV_X]
+        my = RF[i, RobotFloat.Y] - RF[i, RobotFloat.PREV_Y]
+        moved = np.sqrt(mx * mx + my * my)
+        RF[i, RobotFloat.DISTANCE] += moved
+        RF[i, RobotFloat.PREV_X] = RF[i, RobotFloat.X]
+        RF[i, RobotFloat.PREV_Y] = RF[i, RobotFloat.Y]
+        st = RI[i, RobotInt.STATUS]
+        if st == Status.LOADING:
+            RI[i, RobotInt.TICKS_LOADING] += 1
+        elif st == Status.UNLOADING:
+            RI[i, RobotInt.TICKS_UNLOADING] += 1
+        elif st == Status.TO_TASK or st == Status.TO_DEPOT:
+            cmd = np.sqrt(RF[i, RobotFloat.VX] ** 2 + RF[i, RobotFloat.VY] ** 2)
+            if cmd > 0.5 * RF[i, RobotFloat.SPEED] and moved < 0.25 * cmd:
+                RI[i, RobotInt.TICKS_BLOCKED] += 1
+            else:
+                RI[i, RobotInt.TICKS_MOVING] += 1
+        else:
+            RI[i, RobotInt.TICKS_IDLE] += 1
+
+
+@njit(cache=True)
+def _fill_grid(RF: np.ndarray, grid_head: np.ndarray, grid_next: np.ndarray, cell: float) -> None:
+    """Link every robot into the cell of its current position (a linked list per cell)."""
+    ncx, ncy = grid_head.shape[0], grid_head.shape[1]
+    for i in range(RF.shape[0]):
+        cx, cy = _cell_of(RF[i, RobotFloat.X], RF[i, RobotFloat.Y], cell, ncx, ncy)
+        grid_next[i] = grid_head[cx, cy]
+        grid_head[cx, cy] = i
+
+
+# --------------------------------------------------------------------------- 2. sensing
+
+
+@njit(cache=True)
+def _sense(
+    RF: np.ndarray,
+    RI: np.ndarray,
+    TF: np.ndarray,
+    TI: np.ndarray,
+    known: np.ndarray,
+    sensor_range: float,
+    perfect_comm: bool,
+    now: int,
+) -> int:
+    """Robots within ``sensor_range`` of an active task learn of it (and need a decision);
+    with perfect communication the finder tells every robot."""
+    n = RF.shape[0]
+    ev = 0
+    sr2 = sensor_range * sensor_range
+    for k in range(TF.shape[0]):
+        if TI[k, TaskInt.ACTIVE] == 0:
+            continue
+        for i in range(n):
+            if known[i, k] == 0:
+                ddx = RF[i, RobotFloat.X] - TF[k, TaskFloat.X]
+                ddy = RF[i, RobotFloat.Y] - TF[k, TaskFloat.Y]
+                if ddx * ddx + ddy * ddy <= sr2:
+                    known[i, k] = 1
+                    RI[i, RobotInt.NEEDS_DECISION] = 1
+                    ev |= EV_SEEN
+                    if TI[k, TaskInt.FOUND] < 0:
+                        TI[k, TaskInt.FOUND] = now
+                    if perfect_comm:
+                        for j in range(n):
+                            if known[j, k] == 0:
+                                known[j, k] = 1
+                                RI[j, RobotInt.NEEDS_DECISION] = 1
+    return ev
+
+
+# --------------------------------------------------------------------- 3. state machine
 
 
 @njit(cache=True)
@@ -103,17 +272,310 @@ def _free_slot(RI: np.ndarray, k: int) -> int:
     """Task slot ``k`` has nothing left to take: release the robots assigned to it."""
     ev = 0
     for i in range(RI.shape[0]):
-        if RI[i, RASSIGN] == k:
-            RI[i, RASSIGN] = -1
-            st = RI[i, RSTATUS]
-            if RI[i, RLOAD] > 0:
-                if st == LOADING:
-                    RI[i, RSTATUS] = TO_DEPOT
-            elif st == TO_TASK or st == LOADING or st == IDLE:
-                RI[i, RSTATUS] = IDLE
-                RI[i, RNEEDS] = 1
+        if RI[i, RobotInt.TASK] == k:
+            RI[i, RobotInt.TASK] = -1
+            st = RI[i, RobotInt.STATUS]
+            if RI[i, RobotInt.LOAD] > 0:
+                if st == Status.LOADING:
+                    RI[i, RobotInt.STATUS] = Status.TO_DEPOT
+            elif st == Status.TO_TASK or st == Status.LOADING or st == Status.IDLE:
+                RI[i, RobotInt.STATUS] = Status.IDLE
+                RI[i, RobotInt.NEEDS_DECISION] = 1
                 ev |= EV_FREE
     return ev
+
+
+@njit(cache=True)
+def _release(RI: np.ndarray, i: int) -> int:
+    """Robot ``i`` is idle with no task and needs a decision."""
+    RI[i, RobotInt.STATUS] = Status.IDLE
+    RI[i, RobotInt.TASK] = -1
+    RI[i, RobotInt.NEEDS_DECISION] = 1
+    return EV_FREE
+
+
+@njit(cache=True)
+def _finish_on_reach(RI: np.ndarray, TI: np.ndarray, k: int, now: int) -> int:
+    """Task ``k`` of a kind done on reach (paper 3's visit) was reached: it is finished and its
+    robots are released."""
+    TI[k, TaskInt.REMAINING] = 0
+    TI[k, TaskInt.DELIVERED] = TI[k, TaskInt.WEIGHT]
+    if TI[k, TaskInt.SERVED] < 0:
+        TI[k, TaskInt.SERVED] = now
+    TI[k, TaskInt.FINISHED] = 1
+    return EV_FINISH | _free_slot(RI, k)
+
+
+@njit(cache=True)
+def _advance_states(
+    RF: np.ndarray,
+    RI: np.ndarray,
+    TF: np.ndarray,
+    TI: np.ndarray,
+    P: np.ndarray,
+    finish_on_reach: bool,
+    now: int,
+) -> int:
+    """The robot state machine: idle -> to task -> loading -> to depot -> unloading.
+
+    (The per-tick branches stay in this loop: a helper that takes the arrays costs a call per
+    robot and tick; only the rare transitions are helpers.)"""
+    ev = 0
+    reach = P[Param.REACH]
+    dxp, dyp, dr = P[Param.DEPOT_X], P[Param.DEPOT_Y], P[Param.DEPOT_RADIUS]
+    for i in range(RF.shape[0]):
+        st = RI[i, RobotInt.STATUS]
+        k = RI[i, RobotInt.TASK]
+        x, y, r = RF[i, RobotFloat.X], RF[i, RobotFloat.Y], RF[i, RobotFloat.RADIUS]
+        if (
+            st == Status.TO_TASK
+            and k >= 0
+            and (TI[k, TaskInt.ACTIVE] == 0 or TI[k, TaskInt.REMAINING] == 0)
+        ):
+            # assigned to a task with nothing left (the world does not queue robots): free
+            ev |= _release(RI, i)
+        elif (
+            st == Status.TO_TASK
+            and k >= 0
+            and _edge_dist_box(
+                x, y, r, TF[k, TaskFloat.X], TF[k, TaskFloat.Y], TF[k, TaskFloat.SIZE]
+            )
+            <= reach
+        ):
+            if finish_on_reach:
+                ev |= _finish_on_reach(RI, TI, k, now)
+            elif TI[k, TaskInt.REMAINING] > 0:
+                # loading starts on the tick of arrival: C_i weight units take C_i ticks
+                RI[i, RobotInt.STATUS] = Status.LOADING
+                st = RI[i, RobotInt.STATUS]
+        if st == Status.LOADING:
+            # one weight unit per tick; a robot takes min(C_i, remaining) per trip
+            load, cap = RI[i, RobotInt.LOAD], RI[i, RobotInt.CAPACITY]
+            if k >= 0 and TI[k, TaskInt.REMAINING] > 0 and load < cap:
+                if load > 0 and RI[i, RobotInt.LOAD_SLOT] != k:
+                    RI[i, RobotInt.STATUS] = Status.TO_DEPOT  # carrying another task's weight
+                else:
+                    RI[i, RobotInt.LOAD] += 1
+                    RI[i, RobotInt.LOAD_SLOT] = k
+                    TI[k, TaskInt.REMAINING] -= 1
+                    TI[k, TaskInt.IN_TRANSIT] += 1
+                    if TI[k, TaskInt.SERVED] < 0:
+                        TI[k, TaskInt.SERVED] = now
+                    if RI[i, RobotInt.LOAD] >= cap or TI[k, TaskInt.REMAINING] == 0:
+                        RI[i, RobotInt.STATUS] = Status.TO_DEPOT
+                    if TI[k, TaskInt.REMAINING] == 0:
+                        ev |= _free_slot(RI, k)
+            elif load > 0:
+                RI[i, RobotInt.STATUS] = Status.TO_DEPOT
+            else:
+                RI[i, RobotInt.STATUS] = Status.IDLE if k < 0 else Status.TO_TASK
+        elif st == Status.TO_DEPOT:
+            d = np.sqrt((x - dxp) ** 2 + (y - dyp) ** 2) - dr - r
+            if d <= reach:
+                # unloading starts on the tick of arrival, as loading does
+                RI[i, RobotInt.STATUS] = Status.UNLOADING
+                st = RI[i, RobotInt.STATUS]
+        if st == Status.UNLOADING:
+            # one weight unit per tick; empty: back to the task if it has weight, else free
+            if RI[i, RobotInt.LOAD] > 0:
+                RI[i, RobotInt.LOAD] -= 1
+                s = RI[i, RobotInt.LOAD_SLOT]
+                TI[s, TaskInt.DELIVERED] += 1
+                TI[s, TaskInt.IN_TRANSIT] -= 1
+                if (
+                    TI[s, TaskInt.DELIVERED] >= TI[s, TaskInt.WEIGHT]
+                    and TI[s, TaskInt.FINISHED] == 0
+                ):
+                    TI[s, TaskInt.FINISHED] = 1
+                    ev |= EV_FINISH
+            if RI[i, RobotInt.LOAD] == 0:
+                RI[i, RobotInt.LOAD_SLOT] = -1
+                if k >= 0 and TI[k, TaskInt.ACTIVE] == 1 and TI[k, TaskInt.REMAINING] > 0:
+                    RI[i, RobotInt.STATUS] = Status.TO_TASK
+                else:
+                    ev |= _release(RI, i)
+        elif st == Status.IDLE and k >= 0:
+            RI[i, RobotInt.STATUS] = Status.TO_TASK
+    return ev
+
+
+# --------------------------------------------------------------------- 4. motor schemas
+# (the schemas are scalar helpers; the loops over robots, grid cells and objects stay in
+# _motor_schemas, for the same reason as in _advance_states)
+
+
+@njit(cache=True)
+def _toward(dx: float, dy: float, dist: float, gain: float, vx: float, vy: float):
+    """Move-to-goal: add ``gain`` times the unit vector (dx, dy) / dist."""
+    if dist > 1e-9:
+        vx += gain * dx / dist
+        vy += gain * dy / dist
+    return vx, vy
+
+
+@njit(cache=True)
+def _repel(
+    dx: float, dy: float, dn: float, d: float, gain: float, rng: float, vx: float, vy: float
+):
+    """Avoid-static: ``gain * (R - d) / R`` along (dx, dy) / dn, for an obstacle ``d`` away."""
+    w = gain * (rng - max(d, 0.0)) / rng
+    vx += w * dx / dn
+    vy += w * dy / dn
+    return vx, vy
+
+
+@njit(cache=True)
+def _avoid_walls(
+    x: float, y: float, r: float, W: float, H: float, gain: float, rng: float, vx: float, vy: float
+):
+    """Avoid-static for the four walls of the arena."""
+    for wd, nx_, ny_ in (
+        (x - r, 1.0, 0.0),
+        (W - x - r, -1.0, 0.0),
+        (y - r, 0.0, 1.0),
+        (H - y - r, 0.0, -1.0),
+    ):
+        if wd < rng:
+            w = gain * (rng - max(wd, 0.0)) / rng
+            vx += w * nx_
+            vy += w * ny_
+    return vx, vy
+
+
+@njit(cache=True)
+def _clip(vx: float, vy: float, V: float, vmax: float):
+    """Scale the schema sum (units of V) by V and clip its length to ``vmax``."""
+    vx *= V
+    vy *= V
+    sp = np.sqrt(vx * vx + vy * vy)
+    if sp > vmax:
+        vx *= vmax / sp
+        vy *= vmax / sp
+    return vx, vy
+
+
+@njit(cache=True)
+def _motor_schemas(
+    RF: np.ndarray,
+    RI: np.ndarray,
+    TF: np.ndarray,
+    TI: np.ndarray,
+    P: np.ndarray,
+    F: np.ndarray,
+    vel_out: np.ndarray,
+    wander: np.ndarray,
+    wander_ptr: np.ndarray,
+    grid_head: np.ndarray,
+    grid_next: np.ndarray,
+) -> None:
+    """Sum the motor schemas of every robot (noise, move-to-goal, avoid-robots, avoid-static,
+    in that order: the sum is order-sensitive), clip to V_i and write the velocity (and, with
+    point robots, the new position: later robots avoid it)."""
+    coll = F[Flag.COLLISIONS]
+    explore = not F[Flag.KNOWN_TASKS]
+    solid_tasks = F[Flag.SOLID_TASKS]
+    W, H = P[Param.WIDTH], P[Param.HEIGHT]
+    dxp, dyp, dr = P[Param.DEPOT_X], P[Param.DEPOT_Y], P[Param.DEPOT_RADIUS]
+    goal_gain = P[Param.GOAL_GAIN]
+    avr, avr_range = P[Param.AVOID_ROBOT_GAIN], P[Param.AVOID_ROBOT_RANGE]
+    avs, avs_range = P[Param.AVOID_STATIC_GAIN], P[Param.AVOID_STATIC_RANGE]
+    cell = P[Param.GRID_CELL]
+    ncx, ncy = grid_head.shape[0], grid_head.shape[1]
+    for i in range(RF.shape[0]):
+        x, y, r = RF[i, RobotFloat.X], RF[i, RobotFloat.Y], RF[i, RobotFloat.RADIUS]
+        st = RI[i, RobotInt.STATUS]
+        k = RI[i, RobotInt.TASK]
+        # the goal: the object, the depot, or (exploring) a waypoint
+        has_goal = True
+        gx, gy, gain = 0.0, 0.0, goal_gain
+        target_task = -1
+        to_depot = st == Status.TO_DEPOT or st == Status.UNLOADING
+        if st == Status.TO_TASK or (st == Status.LOADING and k >= 0):
+            gx, gy = TF[k, TaskFloat.X], TF[k, TaskFloat.Y]
+            target_task = k
+            if st == Status.LOADING:
+                gain *= 0.5
+        elif to_depot:
+            gx, gy = dxp, dyp
+            if st == Status.UNLOADING:
+                gain *= 0.5
+        elif explore:
+            p = wander_ptr[0]
+            wr = P[Param.WAYPOINT_REACH]
+            wx, wy = RF[i, RobotFloat.WAYPOINT_X], RF[i, RobotFloat.WAYPOINT_Y]
+            if (wx - x) ** 2 + (wy - y) ** 2 < wr * wr or wx < 0:
+                RF[i, RobotFloat.WAYPOINT_X] = wander[p % wander.shape[0], 0]
+                RF[i, RobotFloat.WAYPOINT_Y] = wander[p % wander.shape[0], 1]
+                wander_ptr[0] = p + 1
+            gx, gy = RF[i, RobotFloat.WAYPOINT_X], RF[i, RobotFloat.WAYPOINT_Y]
+        else:
+            has_goal = False
+        # noise, then move-to-goal
+        vx = RF[i, RobotFloat.NOISE_X]
+        vy = RF[i, RobotFloat.NOISE_Y]
+        dist_goal = 0.0
+        if has_goal:
+            ddx, ddy = gx - x, gy - y
+            dist_goal = np.sqrt(ddx * ddx + ddy * ddy)
+            vx, vy = _toward(ddx, ddy, dist_goal, gain, vx, vy)
+        # avoid-robots over the neighbour grid; counts the contacts robot i begins
+        if avr > 0.0 or coll:
+            R = avr_range * r
+            cx, cy = _cell_of(x, y, cell, ncx, ncy)
+            touching = 0
+            for a in range(max(cx - 1, 0), min(cx + 2, ncx)):
+                for b in range(max(cy - 1, 0), min(cy + 2, ncy)):
+                    j = grid_head[a, b]
+                    while j >= 0:
+                        if j != i:
+                            ddx = x - RF[j, RobotFloat.X]
+                            ddy = y - RF[j, RobotFloat.Y]
+                            d = np.sqrt(ddx * ddx + ddy * ddy)
+                            if d < R and d > 1e-9:
+                                w = avr * (R - d) / R
+                                vx += w * ddx / d
+                                vy += w * ddy / d
+                            if d < r + RF[j, RobotFloat.RADIUS] + 0.5:
+                                touching = 1
+                        j = grid_next[j]
+            if touching == 1 and RI[i, RobotInt.IN_CONTACT] == 0:
+                RI[i, RobotInt.CONTACTS] += 1
+            RI[i, RobotInt.IN_CONTACT] = touching
+        # avoid-static: walls, other solid objects, the depot when not going there
+        if avs > 0.0:
+            vx, vy = _avoid_walls(x, y, r, W, H, avs, avs_range, vx, vy)
+            if solid_tasks:
+                for kk in range(TF.shape[0]):
+                    if kk == target_task or TI[kk, TaskInt.ACTIVE] == 0:
+                        continue
+                    ox, oy = TF[kk, TaskFloat.X], TF[kk, TaskFloat.Y]
+                    d = _edge_dist_box(x, y, r, ox, oy, TF[kk, TaskFloat.SIZE])
+                    if d < avs_range:
+                        ddx, ddy = x - ox, y - oy
+                        dn = np.sqrt(ddx * ddx + ddy * ddy) + 1e-9
+                        vx, vy = _repel(ddx, ddy, dn, d, avs, avs_range, vx, vy)
+            if not to_depot:
+                ddx, ddy = x - dxp, y - dyp
+                dn = np.sqrt(ddx * ddx + ddy * ddy) + 1e-9
+                d = dn - dr - r
+                if d < avs_range:
+                    vx, vy = _repel(ddx, ddy, dn, d, avs, avs_range, vx, vy)
+        # in units of V_i: scale, clip to V_i, and never overshoot the goal
+        V = RF[i, RobotFloat.SPEED]
+        vmax = V
+        if has_goal and not coll and dist_goal < V:
+            vmax = dist_goal
+        vx, vy = _clip(vx, vy, V, vmax)
+        RF[i, RobotFloat.VX] = vx
+        RF[i, RobotFloat.VY] = vy
+        vel_out[2 * i] = vx
+        vel_out[2 * i + 1] = vy
+        if not coll:
+            RF[i, RobotFloat.X] = min(max(x + vx, 0.0), W)
+            RF[i, RobotFloat.Y] = min(max(y + vy, 0.0), H)
+
+
+# ---------------------------------------------------------------------------------- tick
 
 
 @njit(cache=True)
@@ -124,6 +586,7 @@ def tick(
     TI: np.ndarray,
     known: np.ndarray,
     P: np.ndarray,
+    F: np.ndarray,
     body_pos: np.ndarray,
     body_stride: int,
     vel_out: np.ndarray,
@@ -138,265 +601,13 @@ def tick(
     ``body_pos`` is pymunk's batch buffer of robot positions (``body_stride`` floats per body)
     when collisions are on; with point robots the kernel integrates positions itself.
     """
-    n = RF.shape[0]
-    K = TF.shape[0]
+    cell = P[Param.GRID_CELL]
+    _clear_grid(RF, grid_head, cell)
+    _update_odometry(RF, RI, body_pos, body_stride, F[Flag.COLLISIONS])
+    _fill_grid(RF, grid_head, grid_next, cell)
     ev = 0
-    coll = P[PCOLL] > 0.5
-    W, H = P[PW], P[PH]
-    dxp, dyp, dr = P[PDX], P[PDY], P[PDR]
-    reach = P[PREACH]
-
-    # neighbour grid: clear the cells filled last tick (RPX/RPY still hold those positions)
-    cell = P[PCELL]
-    ncx = grid_head.shape[0]
-    ncy = grid_head.shape[1]
-    for i in range(n):  # clear the cells filled last tick (from last tick's positions)
-        cx = min(max(int(RF[i, RPX] / cell), 0), ncx - 1)
-        cy = min(max(int(RF[i, RPY] / cell), 0), ncy - 1)
-        grid_head[cx, cy] = -1
-
-    # 1. positions, odometry, blocked and contact counters --------------------------------
-    for i in range(n):
-        if coll:
-            RF[i, RX] = body_pos[i * body_stride]
-            RF[i, RY] = body_pos[i * body_stride + 1]
-        mx = RF[i, RX] - RF[i, RPX]
-        my = RF[i, RY] - RF[i, RPY]
-        moved = np.sqrt(mx * mx + my * my)
-        RF[i, RDIST] += moved
-        RF[i, RPX] = RF[i, RX]
-        RF[i, RPY] = RF[i, RY]
-        st = RI[i, RSTATUS]
-        if st == LOADING:
-            RI[i, RT_LOAD] += 1
-        elif st == UNLOADING:
-            RI[i, RT_UNLOAD] += 1
-        elif st == TO_TASK or st == TO_DEPOT:
-            cmd = np.sqrt(RF[i, RVX] ** 2 + RF[i, RVY] ** 2)
-            if cmd > 0.5 * RF[i, RSPEED] and moved < 0.25 * cmd:
-                RI[i, RT_BLOCK] += 1
-            else:
-                RI[i, RT_MOVE] += 1
-        else:
-            RI[i, RT_IDLE] += 1
-
-    # neighbour grid (cell >= largest avoidance range), cleared above
-    for i in range(n):
-        cx = min(max(int(RF[i, RX] / cell), 0), ncx - 1)
-        cy = min(max(int(RF[i, RY] / cell), 0), ncy - 1)
-        grid_next[i] = grid_head[cx, cy]
-        grid_head[cx, cy] = i
-
-    # 2. sensing ---------------------------------------------------------------------------
-    if P[PKNOWN] < 0.5:
-        sr2 = P[PSENSE] * P[PSENSE]
-        for k in range(K):
-            if TI[k, TACTIVE] == 0:
-                continue
-            for i in range(n):
-                if known[i, k] == 0:
-                    ddx = RF[i, RX] - TF[k, TX]
-                    ddy = RF[i, RY] - TF[k, TY]
-                    if ddx * ddx + ddy * ddy <= sr2:
-                        known[i, k] = 1
-                        RI[i, RNEEDS] = 1
-                        ev |= EV_SEEN
-                        if TI[k, TFOUND] < 0:
-                            TI[k, TFOUND] = now
-                        if P[PPERFECT] > 0.5:  # perfect communication: the finder tells all
-                            for j in range(n):
-                                if known[j, k] == 0:
-                                    known[j, k] = 1
-                                    RI[j, RNEEDS] = 1
-
-    # 3. state machine -----------------------------------------------------------------------
-    visit = P[PVISIT] > 0.5
-    for i in range(n):
-        st = RI[i, RSTATUS]
-        k = RI[i, RASSIGN]
-        x, y, r = RF[i, RX], RF[i, RY], RF[i, RRAD]
-        if st == TO_TASK and k >= 0 and (TI[k, TACTIVE] == 0 or TI[k, TREMAIN] == 0):
-            # assigned to a task with nothing left (the world does not queue robots): free
-            RI[i, RSTATUS] = IDLE
-            RI[i, RASSIGN] = -1
-            RI[i, RNEEDS] = 1
-            ev |= EV_FREE
-        elif (
-            st == TO_TASK
-            and k >= 0
-            and _edge_dist_box(x, y, r, TF[k, TX], TF[k, TY], TF[k, TSIZE]) <= reach
-        ):
-            if visit:
-                # paper 3: a visit task is done when its robot reaches it
-                TI[k, TREMAIN] = 0
-                TI[k, TDELIV] = TI[k, TWEIGHT]
-                if TI[k, TSERVED] < 0:
-                    TI[k, TSERVED] = now
-                TI[k, TFINISHED] = 1
-                ev |= EV_FINISH | _free_slot(RI, k)
-            elif TI[k, TREMAIN] > 0:
-                # loading starts on the tick of arrival: C_i weight units take C_i ticks
-                RI[i, RSTATUS] = LOADING
-                st = LOADING
-        if st == LOADING:
-            # one tick per weight unit; a robot takes min(C_i, remaining) per trip
-            if k >= 0 and TI[k, TREMAIN] > 0 and RI[i, RLOAD] < RI[i, RCAP]:
-                if RI[i, RLOAD] > 0 and RI[i, RLOADSLOT] != k:
-                    RI[i, RSTATUS] = TO_DEPOT
-                else:
-                    RI[i, RLOAD] += 1
-                    RI[i, RLOADSLOT] = k
-                    TI[k, TREMAIN] -= 1
-                    TI[k, TDEPART] += 1
-                    if TI[k, TSERVED] < 0:
-                        TI[k, TSERVED] = now
-                    if RI[i, RLOAD] >= RI[i, RCAP] or TI[k, TREMAIN] == 0:
-                        RI[i, RSTATUS] = TO_DEPOT
-                    if TI[k, TREMAIN] == 0:
-                        ev |= _free_slot(RI, k)
-            elif RI[i, RLOAD] > 0:
-                RI[i, RSTATUS] = TO_DEPOT
-            else:
-                RI[i, RSTATUS] = IDLE if k < 0 else TO_TASK
-        elif st == TO_DEPOT:
-            d = np.sqrt((x - dxp) ** 2 + (y - dyp) ** 2) - dr - r
-            if d <= reach:
-                # unloading starts on the tick of arrival, as loading does
-                RI[i, RSTATUS] = UNLOADING
-                st = UNLOADING
-        if st == UNLOADING:
-            if RI[i, RLOAD] > 0:
-                RI[i, RLOAD] -= 1
-                s = RI[i, RLOADSLOT]
-                TI[s, TDELIV] += 1
-                TI[s, TDEPART] -= 1
-                if TI[s, TDELIV] >= TI[s, TWEIGHT] and TI[s, TFINISHED] == 0:
-                    TI[s, TFINISHED] = 1
-                    ev |= EV_FINISH
-            if RI[i, RLOAD] == 0:
-                RI[i, RLOADSLOT] = -1
-                if k >= 0 and TI[k, TACTIVE] == 1 and TI[k, TREMAIN] > 0:
-                    RI[i, RSTATUS] = TO_TASK
-                else:
-                    RI[i, RSTATUS] = IDLE
-                    RI[i, RASSIGN] = -1
-                    RI[i, RNEEDS] = 1
-                    ev |= EV_FREE
-        elif st == IDLE and k >= 0:
-            RI[i, RSTATUS] = TO_TASK
-
-    # 4. motor schemas -----------------------------------------------------------------------
-    goal_gain = P[PGOAL]
-    avr, avr_range = P[PAVR], P[PAVR_RANGE]
-    avs, avs_range = P[PAVS], P[PAVS_RANGE]
-    explore = P[PKNOWN] < 0.5
-    for i in range(n):
-        x, y, r = RF[i, RX], RF[i, RY], RF[i, RRAD]
-        st = RI[i, RSTATUS]
-        k = RI[i, RASSIGN]
-        has_goal = True
-        gx, gy, gain = 0.0, 0.0, goal_gain
-        target_task = -1
-        to_depot = st == TO_DEPOT or st == UNLOADING
-        if st == TO_TASK or (st == LOADING and k >= 0):
-            gx, gy = TF[k, TX], TF[k, TY]
-            target_task = k
-            if st == LOADING:
-                gain *= 0.5
-        elif to_depot:
-            gx, gy = dxp, dyp
-            if st == UNLOADING:
-                gain *= 0.5
-        elif explore:
-            p = wander_ptr[0]
-            wr = P[PWANDER]
-            if (RF[i, RWX] - x) ** 2 + (RF[i, RWY] - y) ** 2 < wr * wr or RF[i, RWX] < 0:
-                RF[i, RWX] = wander[p % wander.shape[0], 0]
-                RF[i, RWY] = wander[p % wander.shape[0], 1]
-                wander_ptr[0] = p + 1
-            gx, gy = RF[i, RWX], RF[i, RWY]
-        else:
-            has_goal = False
-        vx = RF[i, RNX]
-        vy = RF[i, RNY]
-        dist_goal = 0.0
-        if has_goal:
-            ddx, ddy = gx - x, gy - y
-            dist_goal = np.sqrt(ddx * ddx + ddy * ddy)
-            if dist_goal > 1e-9:
-                vx += gain * ddx / dist_goal
-                vy += gain * ddy / dist_goal
-        # avoid-robots, via the grid
-        if avr > 0.0 or coll:
-            R = avr_range * r
-            cx = min(max(int(x / cell), 0), ncx - 1)
-            cy = min(max(int(y / cell), 0), ncy - 1)
-            touching = 0
-            for a in range(max(cx - 1, 0), min(cx + 2, ncx)):
-                for b in range(max(cy - 1, 0), min(cy + 2, ncy)):
-                    j = grid_head[a, b]
-                    while j >= 0:
-                        if j != i:
-                            ddx = x - RF[j, RX]
-                            ddy = y - RF[j, RY]
-                            d = np.sqrt(ddx * ddx + ddy * ddy)
-                            if d < R and d > 1e-9:
-                                w = avr * (R - d) / R
-                                vx += w * ddx / d
-                                vy += w * ddy / d
-                            if d < r + RF[j, RRAD] + 0.5:
-                                touching = 1
-                        j = grid_next[j]
-            if touching == 1 and RI[i, RINCONTACT] == 0:
-                RI[i, RCONTACTS] += 1
-            RI[i, RINCONTACT] = touching
-        # avoid-static: walls, non-goal objects, the depot when not going there
-        if avs > 0.0:
-            for wd, nx_, ny_ in (
-                (x - r, 1.0, 0.0),
-                (W - x - r, -1.0, 0.0),
-                (y - r, 0.0, 1.0),
-                (H - y - r, 0.0, -1.0),
-            ):
-                if wd < avs_range:
-                    w = avs * (avs_range - max(wd, 0.0)) / avs_range
-                    vx += w * nx_
-                    vy += w * ny_
-            if not visit:
-                for kk in range(K):
-                    if kk == target_task or TI[kk, TACTIVE] == 0:
-                        continue
-                    d = _edge_dist_box(x, y, r, TF[kk, TX], TF[kk, TY], TF[kk, TSIZE])
-                    if d < avs_range:
-                        ddx, ddy = x - TF[kk, TX], y - TF[kk, TY]
-                        dn = np.sqrt(ddx * ddx + ddy * ddy) + 1e-9
-                        w = avs * (avs_range - max(d, 0.0)) / avs_range
-                        vx += w * ddx / dn
-                        vy += w * ddy / dn
-            if not to_depot:
-                ddx, ddy = x - dxp, y - dyp
-                dn = np.sqrt(ddx * ddx + ddy * ddy) + 1e-9
-                d = dn - dr - r
-                if d < avs_range:
-                    w = avs * (avs_range - max(d, 0.0)) / avs_range
-                    vx += w * ddx / dn
-                    vy += w * ddy / dn
-        # sum in units of V_i, clip to V_i, never overshoot the goal
-        V = RF[i, RSPEED]
-        vx *= V
-        vy *= V
-        sp = np.sqrt(vx * vx + vy * vy)
-        vmax = V
-        if has_goal and not coll and dist_goal < V:
-            vmax = dist_goal
-        if sp > vmax:
-            vx *= vmax / sp
-            vy *= vmax / sp
-        RF[i, RVX] = vx
-        RF[i, RVY] = vy
-        vel_out[2 * i] = vx
-        vel_out[2 * i + 1] = vy
-        if not coll:
-            RF[i, RX] = min(max(x + vx, 0.0), W)
-            RF[i, RY] = min(max(y + vy, 0.0), H)
+    if not F[Flag.KNOWN_TASKS]:
+        ev |= _sense(RF, RI, TF, TI, known, P[Param.SENSOR_RANGE], F[Flag.PERFECT_COMM], now)
+    ev |= _advance_states(RF, RI, TF, TI, P, F[Flag.FINISH_ON_REACH], now)
+    _motor_schemas(RF, RI, TF, TI, P, F, vel_out, wander, wander_ptr, grid_head, grid_next)
     return ev

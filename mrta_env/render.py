@@ -5,12 +5,12 @@
 * a header: ``tick / ticks``, an optional caller text and a legend of the colours;
 * the arena (light background, dark walls) with the world's y axis pointing **up** on screen;
 * the depot (a blue disc);
-* each active task: a transport object is a square of side ``2 * size`` filled with its priority
-  colour (1 pale yellow .. 5 dark red), its outline in the task's coalition colour, its
-  remaining weight written on it and a deadline clock at its top-right corner (a pie that
-  empties as ``(tick - appear) / deadline`` grows and turns into a red disc once the deadline
-  has passed; no clock without a deadline). A visit task is a small diamond. A task that no
-  robot knows yet is drawn faded, outline only;
+* each active task in its kind's glyph (``TaskKind.glyph``): a ``square`` (transport) of side
+  ``2 * size`` filled with its priority colour (1 pale yellow .. 5 dark red), its outline in
+  the task's coalition colour, its remaining weight written on it and a deadline clock at its
+  top-right corner (a pie that empties as ``(tick - appear) / deadline`` grows and turns into
+  a red disc once the deadline has passed; no clock without a deadline), or a small
+  ``diamond`` (visit). A task that no robot knows yet is drawn faded, outline only;
 * comm links (when ``comm_range`` is set) as faint grey lines, under everything else;
 * coalitions: a thin line from each robot to the task it serves, in that task's colour;
 * robots: discs of their radius (at least 2 px) coloured by status, with a dark inner dot whose
@@ -39,6 +39,8 @@ import os
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+from mrta_env import task_kinds
 
 if TYPE_CHECKING:  # pragma: no cover
     import pygame
@@ -337,7 +339,7 @@ class Renderer:
         items: list[tuple[str, Any]] = [
             (name.replace("_", " "), ("robot", colour)) for name, colour in STATUS_COLOURS.items()
         ]
-        if not snap.tasks or snap.tasks[0].kind == "transport":
+        if not snap.tasks or task_kinds.get(snap.tasks[0].kind).glyph == "square":
             items.append(("load", ("load", None)))
             items.append(("priority 1-5", ("prio", None)))
         if not snap.known_tasks:
@@ -394,12 +396,12 @@ class Renderer:
             if not t.active:
                 continue
             known = bool(known_any[t.slot])
-            if t.kind == "visit":
-                self._draw_visit(surf, t, known)
+            if task_kinds.get(t.kind).glyph == "diamond":
+                self._draw_diamond(surf, t, known)
             else:
-                self._draw_transport(surf, snap, t, known)
+                self._draw_square(surf, snap, t, known)
 
-    def _draw_visit(self, surf: pygame.Surface, t: TaskView, known: bool) -> None:
+    def _draw_diamond(self, surf: pygame.Surface, t: TaskView, known: bool) -> None:
         pg = self._pg
         cx, cy = self.to_pixel(t.x, t.y)
         h = self._len(t.size * 1.5, 4)
@@ -411,9 +413,7 @@ class Renderer:
         else:
             pg.draw.aalines(surf, _blend(colour, BACKGROUND, 0.5), True, pts)
 
-    def _draw_transport(
-        self, surf: pygame.Surface, snap: Snapshot, t: TaskView, known: bool
-    ) -> None:
+    def _draw_square(self, surf: pygame.Surface, snap: Snapshot, t: TaskView, known: bool) -> None:
         pg = self._pg
         cx, cy = self.to_pixel(t.x, t.y)
         half = self._len(t.size, 3)

@@ -16,6 +16,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
+from mrta_env import task_kinds
 from mrta_env.config_errors import FieldErrors
 
 __all__ = [
@@ -172,7 +173,7 @@ _Weight = Annotated[Whole, Field(ge=1, le=10**6)]
 class TasksConfig(StrictModel):
     """The objects present at once and how they appear."""
 
-    kind: Literal["transport", "visit"] = "transport"
+    kind: Literal[task_kinds.NAMES] = "transport"  # the registered kinds (mrta_env.task_kinds)
     count: Annotated[Whole, Field(ge=1, le=1000)] = 3
     weight: _Weight | tuple[_Weight, _Weight] = Field(
         40,

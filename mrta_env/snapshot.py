@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mrta_env import kernel as kn
 from mrta_env.geometry import driven_distance
+from mrta_env.kernel import STATUS_NAMES, RobotFloat, RobotInt, TaskFloat, TaskInt
 
 __all__ = ["RobotView", "TaskView", "Snapshot", "take_snapshot"]
 
@@ -121,47 +121,47 @@ def take_snapshot(world) -> Snapshot:  # world: mrta_env.world.World (kept untyp
     RF, RI, TF, TI = world.RF, world.RI, world.TF, world.TI
     comps = world.comm_components()
     members: dict[int, list[int]] = {}
-    for i, a in enumerate(RI[:, kn.RASSIGN]):
+    for i, a in enumerate(RI[:, RobotInt.TASK]):
         if a >= 0:
             members.setdefault(int(a), []).append(i)
     robots = tuple(
         RobotView(
             index=i,
-            x=float(RF[i, kn.RX]),
-            y=float(RF[i, kn.RY]),
-            vx=float(RF[i, kn.RVX]),
-            vy=float(RF[i, kn.RVY]),
-            radius=float(RF[i, kn.RRAD]),
-            load_capacity=int(RI[i, kn.RCAP]),
-            speed=float(RF[i, kn.RSPEED]),
-            load=int(RI[i, kn.RLOAD]),
-            status=kn.STATUS_NAMES[int(RI[i, kn.RSTATUS])],
-            assignment=None if RI[i, kn.RASSIGN] < 0 else int(RI[i, kn.RASSIGN]),
+            x=float(RF[i, RobotFloat.X]),
+            y=float(RF[i, RobotFloat.Y]),
+            vx=float(RF[i, RobotFloat.VX]),
+            vy=float(RF[i, RobotFloat.VY]),
+            radius=float(RF[i, RobotFloat.RADIUS]),
+            load_capacity=int(RI[i, RobotInt.CAPACITY]),
+            speed=float(RF[i, RobotFloat.SPEED]),
+            load=int(RI[i, RobotInt.LOAD]),
+            status=STATUS_NAMES[int(RI[i, RobotInt.STATUS])],
+            assignment=None if RI[i, RobotInt.TASK] < 0 else int(RI[i, RobotInt.TASK]),
             component=int(comps[i]),
-            needs_decision=bool(RI[i, kn.RNEEDS]),
+            needs_decision=bool(RI[i, RobotInt.NEEDS_DECISION]),
         )
         for i in range(world.n)
     )
-    kind = world.cfg.tasks.kind
+    kind = world.kind.name
     tasks = tuple(
         TaskView(
             slot=k,
-            uid=int(TI[k, kn.TUID]),
+            uid=int(TI[k, TaskInt.UID]),
             kind=kind,
-            active=bool(TI[k, kn.TACTIVE]),
-            x=float(TF[k, kn.TX]),
-            y=float(TF[k, kn.TY]),
-            size=float(TF[k, kn.TSIZE]),
-            weight=int(TI[k, kn.TWEIGHT]),
-            remaining=int(TI[k, kn.TREMAIN]),
-            in_transit=int(TI[k, kn.TDEPART]),
-            delivered=int(TI[k, kn.TDELIV]),
-            priority=int(TI[k, kn.TPRIO]),
-            deadline=None if TI[k, kn.TDEADLINE] < 0 else int(TI[k, kn.TDEADLINE]),
-            appear=int(TI[k, kn.TAPPEAR]),
-            found=None if TI[k, kn.TFOUND] < 0 else int(TI[k, kn.TFOUND]),
+            active=bool(TI[k, TaskInt.ACTIVE]),
+            x=float(TF[k, TaskFloat.X]),
+            y=float(TF[k, TaskFloat.Y]),
+            size=float(TF[k, TaskFloat.SIZE]),
+            weight=int(TI[k, TaskInt.WEIGHT]),
+            remaining=int(TI[k, TaskInt.REMAINING]),
+            in_transit=int(TI[k, TaskInt.IN_TRANSIT]),
+            delivered=int(TI[k, TaskInt.DELIVERED]),
+            priority=int(TI[k, TaskInt.PRIORITY]),
+            deadline=None if TI[k, TaskInt.DEADLINE] < 0 else int(TI[k, TaskInt.DEADLINE]),
+            appear=int(TI[k, TaskInt.APPEAR]),
+            found=None if TI[k, TaskInt.FOUND] < 0 else int(TI[k, TaskInt.FOUND]),
             depot_distance=float(
-                np.hypot(TF[k, kn.TX] - world.depot[0], TF[k, kn.TY] - world.depot[1])
+                np.hypot(TF[k, TaskFloat.X] - world.depot[0], TF[k, TaskFloat.Y] - world.depot[1])
             ),
             coalition=tuple(members.get(k, ())),
         )
@@ -182,7 +182,7 @@ def take_snapshot(world) -> Snapshot:  # world: mrta_env.world.World (kept untyp
         tasks=tasks,
         known=_ro(world.known > 0),
         positions=_ro(world.positions),
-        task_positions=_ro(TF[:, kn.TX : kn.TY + 1]),
+        task_positions=_ro(world.task_positions),
         components=_ro(comps),
         links=_ro(world.comm_links() if w.comm_range is not None else np.zeros((0, 2), int)),
     )

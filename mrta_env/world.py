@@ -7,7 +7,8 @@ carries out the trips (motor schemas) and the robot/task state machine run per t
 :mod:`mrta_env.kernel`; physics is pymunk, in a fresh :class:`pymunk.Space` for every world.
 
 One tick is one time unit; robots' speeds are du/tick and physics is stepped ``substeps`` times
-per tick with ``dt = 1 / substeps``.
+per tick with ``dt = 1 / substeps`` (docs/world.md). What the kind of task changes (bodies,
+placement, weight, the eq. 2 prediction) comes from :mod:`mrta_env.task_kinds`.
 """
 
 from __future__ import annotations
@@ -22,15 +23,17 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from mrta_env import kernel as kn
+from mrta_env import observe as ob
+from mrta_env import task_kinds
 from mrta_env.config import FixedSpawn, RingSpawn, ScenarioConfig
 from mrta_env.geometry import driven_distance
+from mrta_env.kernel import Flag, Param, RobotFloat, RobotInt, Status, TaskFloat, TaskInt
 from mrta_env.papers import work_capacity
 from mrta_env.records import RobotRecord, TaskRecord, episode_metrics
 
 __all__ = ["World"]
 
 _WANDER_POOL = 1024
-EV_FINISH = kn.EV_FINISH
 
 
 class _BatchIO:
@@ -81,7 +84,7 @@ class _BatchIO:
 
 
 class World:
-    """One episode of the transport (or visit) world, built from a validated scenario.
+    """One episode of the world, built from a validated scenario.
 
     Parameters
     ----------
@@ -104,9 +107,8 @@ class World:
         self.tick = 0
         self.n = cfg.n_robots
         self.K = cfg.tasks.count
-        self.visit = cfg.tasks.kind == "visit"
+        self.kind = task_kinds.get(cfg.tasks.kind)
         self._next_uid = 0
-        self._respawns = 0
         self.task_records: list[TaskRecord] = []  # finished tasks, in finishing order
         self._delivered_done = 0  # weight of the finished tasks
         self.had_event = False  # whether the last run() saw an event
@@ -120,48 +122,54 @@ class World:
 
         # --- robots ---
         n = self.n
-        self.RF = np.zeros((n, kn.N_RF))
-        self.RI = np.zeros((n, kn.N_RI), dtype=np.int64)
+        self.RF = np.zeros((n, len(RobotFloat)))
+        self.RI = np.zeros((n, len(RobotInt)), dtype=np.int64)
         radius, cap, speed = [], [], []
         for g in cfg.robots:
             radius += [g.radius] * g.count
             cap += [g.load_capacity] * g.count
             speed += [g.speed] * g.count
-        self.RF[:, kn.RRAD] = radius
-        self.RF[:, kn.RSPEED] = speed
-        self.RI[:, kn.RCAP] = cap
-        self.RI[:, kn.RASSIGN] = -1
-        self.RI[:, kn.RLOADSLOT] = -1
-        self.RI[:, kn.RNEEDS] = 1
-        self.RF[:, kn.RWX] = -1.0
+        self.RF[:, RobotFloat.RADIUS] = radius
+        self.RF[:, RobotFloat.SPEED] = speed
+        self.RI[:, RobotInt.CAPACITY] = cap
+        self.RI[:, RobotInt.TASK] = -1
+        self.RI[:, RobotInt.LOAD_SLOT] = -1
+        self.RI[:, RobotInt.NEEDS_DECISION] = 1
+        self.RF[:, RobotFloat.WAYPOINT_X] = -1.0
 
         # --- tasks ---
-        self.TF = np.zeros((self.K, kn.N_TF))
-        self.TI = np.zeros((self.K, kn.N_TI), dtype=np.int64)
-        self.TF[:, kn.TSIZE] = cfg.tasks.size
+        self.TF = np.zeros((self.K, len(TaskFloat)))
+        self.TI = np.zeros((self.K, len(TaskInt)), dtype=np.int64)
+        self.TF[:, TaskFloat.SIZE] = cfg.tasks.size
         self.known = np.zeros((n, self.K), dtype=np.uint8)
 
-        # --- parameters for the kernel ---
+        # --- parameters and switches for the kernel ---
         b = cfg.behaviour
-        max_r = float(np.max(self.RF[:, kn.RRAD]))
+        max_r = float(np.max(self.RF[:, RobotFloat.RADIUS]))
         cell = max(b.avoid_robot_range * max_r, 2.0 * max_r + 0.5, 1e-3)
-        P = np.zeros(kn.N_P)
-        P[kn.PW], P[kn.PH] = self.width, self.height
-        P[kn.PDX], P[kn.PDY], P[kn.PDR] = self.depot[0], self.depot[1], self.depot_radius
-        P[kn.PREACH] = w.reach
-        P[kn.PGOAL] = b.goal_gain
-        P[kn.PAVR], P[kn.PAVR_RANGE] = b.avoid_robot_gain, b.avoid_robot_range
-        P[kn.PAVS], P[kn.PAVS_RANGE] = b.avoid_static_gain, b.avoid_static_range
-        P[kn.PSENSE] = w.sensor_range
-        P[kn.PKNOWN] = 1.0 if w.known_tasks else 0.0
-        P[kn.PVISIT] = 1.0 if self.visit else 0.0
-        P[kn.PCOLL] = 1.0 if self.collisions else 0.0
-        P[kn.PCELL] = cell
-        P[kn.PWANDER] = self._wander_margin = min(10.0, 0.05 * min(self.width, self.height))
-        P[kn.PPERFECT] = 1.0 if w.comm_range is None else 0.0
+        self._wander_margin = min(10.0, 0.05 * min(self.width, self.height))
+        P = np.zeros(len(Param))
+        P[Param.WIDTH], P[Param.HEIGHT] = self.width, self.height
+        P[Param.DEPOT_X], P[Param.DEPOT_Y] = self.depot
+        P[Param.DEPOT_RADIUS] = self.depot_radius
+        P[Param.REACH] = w.reach
+        P[Param.GOAL_GAIN] = b.goal_gain
+        P[Param.AVOID_ROBOT_GAIN] = b.avoid_robot_gain
+        P[Param.AVOID_ROBOT_RANGE] = b.avoid_robot_range
+        P[Param.AVOID_STATIC_GAIN] = b.avoid_static_gain
+        P[Param.AVOID_STATIC_RANGE] = b.avoid_static_range
+        P[Param.SENSOR_RANGE] = w.sensor_range
+        P[Param.GRID_CELL] = cell
+        P[Param.WAYPOINT_REACH] = self._wander_margin
+        F = np.zeros(len(Flag), dtype=np.bool_)
+        F[Flag.COLLISIONS] = self.collisions
+        F[Flag.KNOWN_TASKS] = w.known_tasks
+        F[Flag.PERFECT_COMM] = w.comm_range is None
+        F[Flag.FINISH_ON_REACH] = self.kind.finish_on_reach
+        F[Flag.SOLID_TASKS] = self.kind.solid
         # limited communication and tasks found by sensing: knowledge travels every tick
         self._share_each_tick = w.comm_range is not None and not w.known_tasks
-        self.P = P
+        self.P, self.F = P, F
         self.grid_head = np.full(
             (max(1, math.ceil(self.width / cell)), max(1, math.ceil(self.height / cell))),
             -1,
@@ -177,8 +185,8 @@ class World:
         for k in range(self.K):
             self._spawn(k, initial=True)
         self._place_robots()
-        self.RF[:, kn.RPX] = self.RF[:, kn.RX]
-        self.RF[:, kn.RPY] = self.RF[:, kn.RY]
+        self.RF[:, RobotFloat.PREV_X] = self.RF[:, RobotFloat.X]
+        self.RF[:, RobotFloat.PREV_Y] = self.RF[:, RobotFloat.Y]
         self._renew_noise()
         self._build_space()
         self._last_coalition = np.zeros(self.K, dtype=np.int64)
@@ -197,8 +205,8 @@ class World:
         space.gravity = (0.0, 0.0)
         for i in range(self.n):
             body = pymunk.Body(1.0, math.inf)
-            body.position = (self.RF[i, kn.RX], self.RF[i, kn.RY])
-            shape = pymunk.Circle(body, self.RF[i, kn.RRAD])
+            body.position = (self.RF[i, RobotFloat.X], self.RF[i, RobotFloat.Y])
+            shape = pymunk.Circle(body, self.RF[i, RobotFloat.RADIUS])
             shape.friction = 0.0
             shape.elasticity = 0.0
             space.add(body, shape)
@@ -210,11 +218,11 @@ class World:
             space.add(pymunk.Segment(space.static_body, a, b, t))
         depot = pymunk.Circle(space.static_body, self.depot_radius, tuple(self.depot))
         space.add(depot)
-        if not self.visit:
+        if self.kind.solid:
             s = 2 * self.cfg.tasks.size
             for k in range(self.K):
                 body = pymunk.Body(body_type=pymunk.Body.STATIC)
-                body.position = (self.TF[k, kn.TX], self.TF[k, kn.TY])
+                body.position = (self.TF[k, TaskFloat.X], self.TF[k, TaskFloat.Y])
                 space.add(body, pymunk.Poly.create_box(body, (s, s)))
                 self._task_bodies.append(body)
         self.space = space
@@ -283,15 +291,15 @@ class World:
     def _renew_noise(self) -> None:
         gain = self.cfg.behaviour.noise_gain
         ang = self.rng.uniform(0.0, 2 * math.pi, self.n)
-        self.RF[:, kn.RNX] = gain * np.cos(ang)
-        self.RF[:, kn.RNY] = gain * np.sin(ang)
+        self.RF[:, RobotFloat.NOISE_X] = gain * np.cos(ang)
+        self.RF[:, RobotFloat.NOISE_Y] = gain * np.sin(ang)
 
     def _place_robots(self) -> None:
         """Uniform random, non-overlapping, clear of the depot and of the objects."""
-        r = self.RF[:, kn.RRAD]
+        r = self.RF[:, RobotFloat.RADIUS]
         placed = np.zeros((self.n, 2))
         tree_pts: list[np.ndarray] = []
-        clear_obj = self.cfg.tasks.size * math.sqrt(2) if not self.visit else 0.0
+        clear_obj = self.cfg.tasks.size * math.sqrt(2) if self.kind.solid else 0.0
         gap = 0.5 if self.collisions else 0.0
         for i in range(self.n):
             for _attempt in range(10000):
@@ -300,7 +308,7 @@ class World:
                     if np.hypot(*(p - self.depot)) < self.depot_radius + r[i] + gap:
                         continue
                     if self.K and np.any(
-                        np.hypot(self.TF[:, kn.TX] - p[0], self.TF[:, kn.TY] - p[1])
+                        np.hypot(self.TF[:, TaskFloat.X] - p[0], self.TF[:, TaskFloat.Y] - p[1])
                         < clear_obj + r[i] + gap
                     ):
                         continue
@@ -316,8 +324,8 @@ class World:
                 )
             placed[i] = p
             tree_pts.append(p)
-        self.RF[:, kn.RX] = placed[:, 0]
-        self.RF[:, kn.RY] = placed[:, 1]
+        self.RF[:, RobotFloat.X] = placed[:, 0]
+        self.RF[:, RobotFloat.Y] = placed[:, 1]
 
     def _spawn_position(self, k: int) -> np.ndarray:
         t = self.cfg.tasks
@@ -325,7 +333,7 @@ class World:
         spawn = t.spawn
         lo = np.array([s, s])
         hi = np.array([self.width - s, self.height - s])
-        others = [j for j in range(self.K) if j != k and self.TI[j, kn.TACTIVE]]
+        others = [j for j in range(self.K) if j != k and self.TI[j, TaskInt.ACTIVE]]
         clear = self._wander_margin  # 10 du, less in small arenas
         for _attempt in range(1000):
             if isinstance(spawn, FixedSpawn):
@@ -338,15 +346,15 @@ class World:
             else:
                 p = self.rng.uniform(lo, hi)
                 dd = np.hypot(*(p - self.depot))
-                # transport objects keep clear of the depot (visit tasks have no use for it)
-                if not self.visit and dd < self.depot_radius + 2 * s + clear:
+                # solid objects keep clear of the depot (visit tasks have no use for it)
+                if self.kind.solid and dd < self.depot_radius + 2 * s + clear:
                     continue
                 band = spawn.depot_distance
                 if band is not None and not (band[0] <= dd <= band[1]):
                     continue
             if isinstance(spawn, FixedSpawn) or not others:
                 return p
-            d = np.hypot(self.TF[others, kn.TX] - p[0], self.TF[others, kn.TY] - p[1])
+            d = np.hypot(self.TF[others, TaskFloat.X] - p[0], self.TF[others, TaskFloat.Y] - p[1])
             if np.all(d > 4 * s):
                 return p
         if isinstance(spawn, RingSpawn) and (np.any(p < lo) or np.any(p > hi)):
@@ -369,29 +377,29 @@ class World:
             weight = int(self.rng.integers(t.weight[0], t.weight[1] + 1))
         else:
             weight = int(t.weight)
-        if self.visit:
-            weight = 1
+        if self.kind.fixed_weight is not None:
+            weight = self.kind.fixed_weight
         prio = t.priority if isinstance(t.priority, int) else t.priority[k % len(t.priority)]
-        self.TF[k, kn.TX], self.TF[k, kn.TY] = p
+        self.TF[k, TaskFloat.X], self.TF[k, TaskFloat.Y] = p
         ti = self.TI[k]
-        ti[kn.TACTIVE] = 1
-        ti[kn.TWEIGHT] = weight
-        ti[kn.TREMAIN] = weight
-        ti[kn.TDELIV] = 0
-        ti[kn.TDEPART] = 0
-        ti[kn.TPRIO] = prio
-        ti[kn.TDEADLINE] = -1 if t.deadline is None else t.deadline
-        ti[kn.TAPPEAR] = self.tick
-        ti[kn.TSERVED] = -1
-        ti[kn.TFINISHED] = 0
-        ti[kn.TUID] = self._next_uid
+        ti[TaskInt.ACTIVE] = 1
+        ti[TaskInt.WEIGHT] = weight
+        ti[TaskInt.REMAINING] = weight
+        ti[TaskInt.DELIVERED] = 0
+        ti[TaskInt.IN_TRANSIT] = 0
+        ti[TaskInt.PRIORITY] = prio
+        ti[TaskInt.DEADLINE] = -1 if t.deadline is None else t.deadline
+        ti[TaskInt.APPEAR] = self.tick
+        ti[TaskInt.SERVED] = -1
+        ti[TaskInt.FINISHED] = 0
+        ti[TaskInt.UID] = self._next_uid
         self._next_uid += 1
         self.weight_spawned += weight
         known_all = self.cfg.world.known_tasks
         self.known[:, k] = 1 if known_all else 0
-        ti[kn.TFOUND] = self.tick if known_all else -1
+        ti[TaskInt.FOUND] = self.tick if known_all else -1
         self.current[k] = TaskRecord(
-            uid=int(ti[kn.TUID]),
+            uid=int(ti[TaskInt.UID]),
             slot=k,
             priority=int(prio),
             weight=weight,
@@ -407,7 +415,7 @@ class World:
                 body.position = tuple(p)
                 self.space.reindex_shapes_for_body(body)
             if known_all:
-                self.RI[:, kn.RNEEDS] = 1
+                self.RI[:, RobotInt.NEEDS_DECISION] = 1
 
     # ------------------------------------------------------------------ allocation interface
 
@@ -415,29 +423,29 @@ class World:
         """Make ``robot`` serve task ``slot`` (``-1``: release it; a carried load is still
         delivered first, so no weight is ever dropped)."""
         ri = self.RI[robot]
-        if ri[kn.RASSIGN] == slot:
+        if ri[RobotInt.TASK] == slot:
             return  # already serving it: nothing to restart
-        st = ri[kn.RSTATUS]
-        ri[kn.RASSIGN] = slot
+        st = ri[RobotInt.STATUS]
+        ri[RobotInt.TASK] = slot
         if slot < 0:
-            if st == kn.TO_TASK or (st == kn.LOADING and ri[kn.RLOAD] == 0):
-                ri[kn.RSTATUS] = kn.IDLE
-            elif st == kn.LOADING:
-                ri[kn.RSTATUS] = kn.TO_DEPOT
+            if st == Status.TO_TASK or (st == Status.LOADING and ri[RobotInt.LOAD] == 0):
+                ri[RobotInt.STATUS] = Status.IDLE
+            elif st == Status.LOADING:
+                ri[RobotInt.STATUS] = Status.TO_DEPOT
         else:
-            if st == kn.IDLE:
-                ri[kn.RSTATUS] = kn.TO_TASK
-            elif st == kn.LOADING and ri[kn.RLOADSLOT] != slot:
-                ri[kn.RSTATUS] = kn.TO_DEPOT if ri[kn.RLOAD] > 0 else kn.TO_TASK
+            if st == Status.IDLE:
+                ri[RobotInt.STATUS] = Status.TO_TASK
+            elif st == Status.LOADING and ri[RobotInt.LOAD_SLOT] != slot:
+                ri[RobotInt.STATUS] = Status.TO_DEPOT if ri[RobotInt.LOAD] > 0 else Status.TO_TASK
 
     def can_serve(self) -> np.ndarray:
         """``(n, K)`` bool: slot k is active, known to robot i and has work left."""
-        open_ = (self.TI[:, kn.TACTIVE] == 1) & (self.TI[:, kn.TREMAIN] > 0)
+        open_ = (self.TI[:, TaskInt.ACTIVE] == 1) & (self.TI[:, TaskInt.REMAINING] > 0)
         return (self.known > 0) & open_[None, :]
 
     def record_coalitions(self) -> None:
         """Log the coalition size of every task whose number of assigned robots changed."""
-        a = self.RI[:, kn.RASSIGN]
+        a = self.RI[:, RobotInt.TASK]
         sizes = np.bincount(a[a >= 0], minlength=self.K)
         for k in np.flatnonzero(sizes != self._last_coalition):
             rec = self.current[k]
@@ -446,7 +454,7 @@ class World:
         self._last_coalition = sizes
 
     def coalition_sizes(self) -> np.ndarray:
-        a = self.RI[:, kn.RASSIGN]
+        a = self.RI[:, RobotInt.TASK]
         return np.bincount(a[a >= 0], minlength=self.K)
 
     # ------------------------------------------------------------------ communication
@@ -486,7 +494,7 @@ class World:
         if not learned.any():
             return False
         self.known[:] = new
-        self.RI[learned, kn.RNEEDS] = 1
+        self.RI[learned, RobotInt.NEEDS_DECISION] = 1
         return True
 
     # ------------------------------------------------------------------ time
@@ -501,7 +509,8 @@ class World:
         dt = 1.0 / self.substeps
         space = self.space
         tick_fn = kn.tick
-        RF, RI, TF, TI, known, P = self.RF, self.RI, self.TF, self.TI, self.known, self.P
+        RF, RI, TF, TI, known = self.RF, self.RI, self.TF, self.TI, self.known
+        P, F = self.P, self.F
         vel, wander, wptr = self.vel_out, self.wander, self.wander_ptr
         gh, gn = self.grid_head, self.grid_next
         body_pos = self._body_pos
@@ -516,7 +525,7 @@ class World:
                 self._renew_noise()
             if wptr[0] > _WANDER_POOL // 2:
                 self._refill_wander()
-            ev = tick_fn(RF, RI, TF, TI, known, P, body_pos, 2, vel, wander, wptr, gh, gn, tick)
+            ev = tick_fn(RF, RI, TF, TI, known, P, F, body_pos, 2, vel, wander, wptr, gh, gn, tick)
             if io is not None:
                 io.write()
                 if timer is None:
@@ -534,40 +543,74 @@ class World:
                 ev |= kn.EV_SEEN
             if ev:
                 self.had_event = True
-                if ev & EV_FINISH:
+                if ev & kn.EV_FINISH:
                     self._finish_tasks()
                 if stop_on_event:
                     break
         if io is not None:  # positions after the last physics step, for views and checks
-            RF[:, kn.RX] = body_pos[0 : 2 * self.n : 2]
-            RF[:, kn.RY] = body_pos[1 : 2 * self.n : 2]
+            RF[:, RobotFloat.X] = body_pos[0 : 2 * self.n : 2]
+            RF[:, RobotFloat.Y] = body_pos[1 : 2 * self.n : 2]
         return self.tick - start
 
     def _finish_tasks(self) -> None:
-        for k in np.flatnonzero(self.TI[:, kn.TFINISHED] == 1):
+        for k in np.flatnonzero(self.TI[:, TaskInt.FINISHED] == 1):
             rec = self.current[k]
             rec.finish = self.tick
             ti = self.TI[k]
-            rec.found = None if ti[kn.TFOUND] < 0 else int(ti[kn.TFOUND])
-            rec.served = None if ti[kn.TSERVED] < 0 else int(ti[kn.TSERVED])
+            rec.found = None if ti[TaskInt.FOUND] < 0 else int(ti[TaskInt.FOUND])
+            rec.served = None if ti[TaskInt.SERVED] < 0 else int(ti[TaskInt.SERVED])
             self.task_records.append(rec)
             self._delivered_done += rec.weight
             self.current[k] = None
-            ti[kn.TFINISHED] = 0
+            ti[TaskInt.FINISHED] = 0
             if self.cfg.tasks.respawn:
                 self._spawn(k)
             else:
-                ti[kn.TACTIVE] = 0
+                ti[TaskInt.ACTIVE] = 0
                 self.known[:, k] = 0
-        if not np.any(self.TI[:, kn.TACTIVE]):
+        if not np.any(self.TI[:, TaskInt.ACTIVE]):
             self.all_done_tick = self.tick
         self._last_coalition = self.coalition_sizes()
+
+    # ------------------------------------------------------------------ what the env asks
+
+    def take_decision_flags(self) -> np.ndarray:
+        """``(n,)`` bool: which robots need a decision (freed, or saw a new task) since the
+        flags were last taken; clears them."""
+        needs = self.RI[:, RobotInt.NEEDS_DECISION].astype(bool)
+        self.RI[:, RobotInt.NEEDS_DECISION] = 0
+        return needs
+
+    def total_distance(self) -> float:
+        """Distance travelled by the whole team so far (du)."""
+        return float(self.RF[:, RobotFloat.DISTANCE].sum())
+
+    def observe(self, prm: np.ndarray, nearby: int, obs: np.ndarray, mask: np.ndarray) -> None:
+        """Fill every robot's observation and action mask in place (:func:`observe.observe`)."""
+        ob.observe(
+            self.RF, self.RI, self.TF, self.TI, self.known, self.coalition_sizes(), prm,
+            nearby, obs, mask,
+        )  # fmt: skip
+
+    def state_vector(self, speed_max: float) -> np.ndarray:
+        """The global state for centralised critics (layout: :data:`observe.STATE_ROBOT`,
+        :data:`observe.STATE_TASK`)."""
+        return ob.state_vector(
+            self.RF, self.RI, self.TF, self.TI, self.coalition_sizes(), self.tick,
+            self.cfg.world.ticks, self.width, self.height, speed_max,
+        )  # fmt: skip
 
     # ------------------------------------------------------------------ views
 
     @property
     def positions(self) -> np.ndarray:
-        return self.RF[:, kn.RX : kn.RY + 1]
+        """``(n, 2)`` robot positions (a view)."""
+        return self.RF[:, RobotFloat.X : RobotFloat.Y + 1]
+
+    @property
+    def task_positions(self) -> np.ndarray:
+        """``(K, 2)`` task slot positions (a view)."""
+        return self.TF[:, TaskFloat.X : TaskFloat.Y + 1]
 
     @property
     def done(self) -> bool:
@@ -576,28 +619,28 @@ class World:
 
     @property
     def weight_delivered(self) -> int:
-        partial = int(self.TI[self.TI[:, kn.TACTIVE] == 1, kn.TDELIV].sum())
+        partial = int(self.TI[self.TI[:, TaskInt.ACTIVE] == 1, TaskInt.DELIVERED].sum())
         return self._delivered_done + partial
 
     @property
     def weight_carried(self) -> int:
-        return int(self.RI[:, kn.RLOAD].sum())
+        return int(self.RI[:, RobotInt.LOAD].sum())
 
     @property
     def weight_remaining(self) -> int:
-        return int(self.TI[self.TI[:, kn.TACTIVE] == 1, kn.TREMAIN].sum())
+        return int(self.TI[self.TI[:, TaskInt.ACTIVE] == 1, TaskInt.REMAINING].sum())
 
     def robot_records(self) -> list[RobotRecord]:
         RI = self.RI
         return [
             RobotRecord(
-                distance=float(self.RF[i, kn.RDIST]),
-                ticks_loading=int(RI[i, kn.RT_LOAD]),
-                ticks_unloading=int(RI[i, kn.RT_UNLOAD]),
-                ticks_moving=int(RI[i, kn.RT_MOVE]),
-                ticks_blocked=int(RI[i, kn.RT_BLOCK]),
-                ticks_idle=int(RI[i, kn.RT_IDLE]),
-                contacts=int(RI[i, kn.RCONTACTS]),
+                distance=float(self.RF[i, RobotFloat.DISTANCE]),
+                ticks_loading=int(RI[i, RobotInt.TICKS_LOADING]),
+                ticks_unloading=int(RI[i, RobotInt.TICKS_UNLOADING]),
+                ticks_moving=int(RI[i, RobotInt.TICKS_MOVING]),
+                ticks_blocked=int(RI[i, RobotInt.TICKS_BLOCKED]),
+                ticks_idle=int(RI[i, RobotInt.TICKS_IDLE]),
+                contacts=int(RI[i, RobotInt.CONTACTS]),
             )
             for i in range(self.n)
         ]
@@ -606,16 +649,16 @@ class World:
         """Weight the team would deliver with no interference: every robot at its paper-1
         eq. 2 work capacity for the mean depot distance of the objects it could serve."""
         recs = self.task_records + [r for r in self.current if r is not None]
-        if self.visit or not recs:
+        if not self.kind.predicts_delivery or not recs:
             return math.nan
         d = float(np.mean([r.depot_distance for r in recs]))
         size, reach = self.cfg.tasks.size, self.cfg.world.reach
         total = sum(
             # paper 1, eq. 2 on the distance each robot drives between loading and unloading
             work_capacity(
-                self.RI[i, kn.RCAP],
-                self.RF[i, kn.RSPEED],
-                driven_distance(d, self.depot_radius, size, self.RF[i, kn.RRAD], reach),
+                self.RI[i, RobotInt.CAPACITY],
+                self.RF[i, RobotFloat.SPEED],
+                driven_distance(d, self.depot_radius, size, self.RF[i, RobotFloat.RADIUS], reach),
             )
             for i in range(self.n)
         )

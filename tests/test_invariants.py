@@ -5,8 +5,8 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from mrta_env import kernel as kn
 from mrta_env.config import load_scenario
+from mrta_env.kernel import RobotFloat, RobotInt, TaskInt
 from mrta_env.world import World
 
 
@@ -75,8 +75,8 @@ def _drive(world: World, rng: np.random.Generator) -> None:
     while world.tick < world.cfg.world.ticks and not world.done:
         ok = world.can_serve()
         for i in range(world.n):
-            if world.RI[i, kn.RNEEDS] or rng.random() < 0.02:
-                world.RI[i, kn.RNEEDS] = 0
+            if world.RI[i, RobotInt.NEEDS_DECISION] or rng.random() < 0.02:
+                world.RI[i, RobotInt.NEEDS_DECISION] = 0
                 choices = np.flatnonzero(ok[i])
                 if len(choices) and rng.random() < 0.9:
                     world.assign(i, int(rng.choice(choices)))
@@ -90,7 +90,7 @@ def _drive(world: World, rng: np.random.Generator) -> None:
 
 def _check(world: World) -> None:
     TI = world.TI
-    active = TI[:, kn.TACTIVE] == 1
+    active = TI[:, TaskInt.ACTIVE] == 1
     # weight conserved: delivered + carried + remaining = spawned
     assert world.weight_delivered + world.weight_carried + world.weight_remaining == (
         world.weight_spawned
@@ -98,13 +98,14 @@ def _check(world: World) -> None:
     # per slot: delivered + in transit + remaining = weight
     a = TI[active]
     np.testing.assert_array_equal(
-        a[:, kn.TDELIV] + a[:, kn.TDEPART] + a[:, kn.TREMAIN], a[:, kn.TWEIGHT]
+        a[:, TaskInt.DELIVERED] + a[:, TaskInt.IN_TRANSIT] + a[:, TaskInt.REMAINING],
+        a[:, TaskInt.WEIGHT],
     )
-    assert np.all(world.RI[:, kn.RLOAD] <= world.RI[:, kn.RCAP])
-    assert np.all(world.RI[:, kn.RLOAD] >= 0)
+    assert np.all(world.RI[:, RobotInt.LOAD] <= world.RI[:, RobotInt.CAPACITY])
+    assert np.all(world.RI[:, RobotInt.LOAD] >= 0)
     # robots inside the arena
     pos = world.positions
-    r = world.RF[:, kn.RRAD]
+    r = world.RF[:, RobotFloat.RADIUS]
     slack = 0.5 if world.collisions else 0.0
     inner = r if world.collisions else 0.0
     assert np.all(pos[:, 0] >= inner - slack) and np.all(pos[:, 0] <= world.width - inner + slack)
@@ -117,8 +118,13 @@ def _check(world: World) -> None:
         assert overlap.max() < 0.5 * r.min(), overlap.max()
     # time budget: every tick is spent in exactly one status
     RI = world.RI
-    spent = RI[:, kn.RT_LOAD] + RI[:, kn.RT_UNLOAD] + RI[:, kn.RT_MOVE] + RI[:, kn.RT_BLOCK]
-    np.testing.assert_array_equal(spent + RI[:, kn.RT_IDLE], world.tick)
+    spent = (
+        RI[:, RobotInt.TICKS_LOADING]
+        + RI[:, RobotInt.TICKS_UNLOADING]
+        + RI[:, RobotInt.TICKS_MOVING]
+        + RI[:, RobotInt.TICKS_BLOCKED]
+    )
+    np.testing.assert_array_equal(spent + RI[:, RobotInt.TICKS_IDLE], world.tick)
     # records consistent
     for rec in world.task_records:
         assert rec.finish is not None and rec.appear <= rec.finish <= world.tick

@@ -6,8 +6,8 @@ import pytest
 
 import baselines
 import mrta_env
-from mrta_env import kernel as kn
 from mrta_env.config import load_scenario
+from mrta_env.kernel import RobotInt
 from mrta_env.records import LATENESS_BINS, lateness_histogram
 from mrta_env.world import World
 
@@ -61,19 +61,19 @@ def test_rechoosing_the_current_task_restarts_nothing():
     world = World(load_scenario("deadline"), np.random.default_rng(0))
     world.assign(0, 1)
     world.run(30, stop_on_event=False)
-    status, ri = world.RI[0, kn.RSTATUS], world.RI[0].copy()
+    status, ri = world.RI[0, RobotInt.STATUS], world.RI[0].copy()
     world.assign(0, 1)
-    assert world.RI[0, kn.RSTATUS] == status
+    assert world.RI[0, RobotInt.STATUS] == status
     np.testing.assert_array_equal(world.RI[0], ri)
 
 
 def test_discovery_is_shared_at_once_with_perfect_communication():
     cfg = load_scenario("priorities", {"world.ticks": 20000})
     world = World(cfg, np.random.default_rng(3))
-    world.RI[:, kn.RNEEDS] = 0
+    world.RI[:, RobotInt.NEEDS_DECISION] = 0
     while world.tick < 20000 and not world.known.any():
         world.run(100)
     assert world.known.any(), "nobody found a task"
     k = int(np.flatnonzero(world.known.any(axis=0))[0])
     assert world.known[:, k].all()  # everyone knows it, not only the finder
-    assert world.RI[:, kn.RNEEDS].all()  # and everyone is told to decide
+    assert world.RI[:, RobotInt.NEEDS_DECISION].all()  # and everyone is told to decide

@@ -13,8 +13,8 @@ import pytest
 import baselines
 import mrta_env
 from baselines.response_threshold import response_probability
-from mrta_env import kernel as kn
 from mrta_env.config import load_scenario
+from mrta_env.kernel import RobotFloat, RobotInt, TaskFloat, TaskInt
 from mrta_env.world import World
 
 # --------------------------------------------------------------------------- respawn
@@ -43,7 +43,7 @@ def test_finished_object_respawns_in_its_slot_with_a_new_uid_and_place():
     for _ in range(3):  # three objects in a row through the one slot
         before = world.current[0]
         assert before is not None and before.slot == 0
-        uid, pos = int(world.TI[0, kn.TUID]), world.TF[0, [kn.TX, kn.TY]].copy()
+        uid, pos = int(world.TI[0, TaskInt.UID]), world.TF[0, [TaskFloat.X, TaskFloat.Y]].copy()
         assert uid == before.uid and (before.x, before.y) == tuple(pos)
         assert np.hypot(*(pos - depot)) == pytest.approx(138.0)
         n_done = len(world.task_records)
@@ -57,13 +57,18 @@ def test_finished_object_respawns_in_its_slot_with_a_new_uid_and_place():
 
         # the slot holds a new object: same weight, priority and deadline, new uid and place
         ti, new = world.TI[0], world.current[0]
-        assert ti[kn.TACTIVE] == 1
-        assert ti[kn.TUID] == new.uid != uid
-        assert (ti[kn.TWEIGHT], ti[kn.TREMAIN], ti[kn.TDELIV], ti[kn.TDEPART]) == (40, 40, 0, 0)
-        assert (ti[kn.TPRIO], ti[kn.TDEADLINE]) == (3, 5000)
+        assert ti[TaskInt.ACTIVE] == 1
+        assert ti[TaskInt.UID] == new.uid != uid
+        assert (
+            ti[TaskInt.WEIGHT],
+            ti[TaskInt.REMAINING],
+            ti[TaskInt.DELIVERED],
+            ti[TaskInt.IN_TRANSIT],
+        ) == (40, 40, 0, 0)
+        assert (ti[TaskInt.PRIORITY], ti[TaskInt.DEADLINE]) == (3, 5000)
         assert (new.weight, new.priority, new.deadline) == (40, 3, 5000)
-        assert ti[kn.TAPPEAR] == new.appear == done.finish
-        new_pos = world.TF[0, [kn.TX, kn.TY]]
+        assert ti[TaskInt.APPEAR] == new.appear == done.finish
+        new_pos = world.TF[0, [TaskFloat.X, TaskFloat.Y]]
         assert (new.x, new.y) == tuple(new_pos)
         assert not np.allclose(new_pos, pos)
         assert np.hypot(*(new_pos - depot)) == pytest.approx(138.0)  # ring spawn: same distance
@@ -93,12 +98,12 @@ def _comm_world(comm_range: float) -> World:
     )
     world = World(cfg, np.random.default_rng(0))
     world.known[:] = 0
-    world.RI[:, kn.RNEEDS] = 0
+    world.RI[:, RobotInt.NEEDS_DECISION] = 0
     return world
 
 
 def _place(world: World, i: int, x: float, y: float) -> None:
-    world.RF[i, kn.RX], world.RF[i, kn.RY] = x, y
+    world.RF[i, RobotFloat.X], world.RF[i, RobotFloat.Y] = x, y
 
 
 def test_share_knowledge_pools_inside_a_comm_component_and_never_across():
@@ -112,11 +117,13 @@ def test_share_knowledge_pools_inside_a_comm_component_and_never_across():
     labels = world.comm_components()
     assert labels[0] == labels[1] != labels[2]
     np.testing.assert_array_equal(world.known, [[1, 0], [1, 0], [0, 1]])
-    np.testing.assert_array_equal(world.RI[:, kn.RNEEDS], [0, 1, 0])  # the learner decides
-    world.RI[:, kn.RNEEDS] = 0
+    np.testing.assert_array_equal(
+        world.RI[:, RobotInt.NEEDS_DECISION], [0, 1, 0]
+    )  # the learner decides
+    world.RI[:, RobotInt.NEEDS_DECISION] = 0
     assert world.share_knowledge() is False  # again: nothing new while nobody moves
     np.testing.assert_array_equal(world.known, [[1, 0], [1, 0], [0, 1]])
-    np.testing.assert_array_equal(world.RI[:, kn.RNEEDS], [0, 0, 0])
+    np.testing.assert_array_equal(world.RI[:, RobotInt.NEEDS_DECISION], [0, 0, 0])
 
     # robot 2 comes within range of robot 1 (but not of robot 0): one component, multi-hop
     _place(world, 2, 370.0, 200.0)
@@ -124,7 +131,7 @@ def test_share_knowledge_pools_inside_a_comm_component_and_never_across():
     assert world.share_knowledge() is True
     assert len(set(world.comm_components().tolist())) == 1
     np.testing.assert_array_equal(world.known, np.ones((3, 2)))
-    np.testing.assert_array_equal(world.RI[:, kn.RNEEDS], [1, 1, 1])
+    np.testing.assert_array_equal(world.RI[:, RobotInt.NEEDS_DECISION], [1, 1, 1])
 
 
 def test_comm_range_too_small_shares_nothing():
@@ -164,7 +171,7 @@ def test_sensing_a_new_task_stops_the_event_step_and_asks_that_robot():
         # what was learned was sensed: within sensor range at the start of this last tick
         # (physics has moved the robot at most its speed since)
         for i, k in zip(*np.nonzero(world.known > before), strict=True):
-            gap = math.dist(world.positions[i], world.TF[k, [kn.TX, kn.TY]])
+            gap = math.dist(world.positions[i], world.TF[k, [TaskFloat.X, TaskFloat.Y]])
             assert gap <= 60.0 + 3.0 + 1e-6, (i, k, gap)
         for i, agent in enumerate(env.possible_agents):
             # asked exactly the robots that sensed a task (idle explorers have no other event)
