@@ -1,0 +1,42 @@
+"""Only the world core indexes the world's packed arrays; everyone else asks the world."""
+
+import ast
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("mrta_env", "baselines", "learning", "mrta")
+#: the modules that may read the kernel's column tables and the packed arrays
+CORE = {"mrta_env/kernel.py", "mrta_env/world.py", "mrta_env/observe.py", "mrta_env/snapshot.py"}
+ARRAYS = {"RF", "RI", "TF", "TI", "P", "F"}
+
+
+def _offences(path: Path) -> list[str]:
+    tree = ast.parse(path.read_text())
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module == "mrta_env.kernel":
+            out.append(f"line {node.lineno}: imports from mrta_env.kernel")
+        elif isinstance(node, ast.ImportFrom) and node.module == "mrta_env":
+            if any(a.name == "kernel" for a in node.names):
+                out.append(f"line {node.lineno}: imports mrta_env.kernel")
+        elif isinstance(node, ast.Import) and any(a.name == "mrta_env.kernel" for a in node.names):
+            out.append(f"line {node.lineno}: imports mrta_env.kernel")
+        elif isinstance(node, ast.Attribute) and node.attr in ARRAYS:
+            out.append(f"line {node.lineno}: reads .{node.attr}")
+    return out
+
+
+def test_only_the_world_core_indexes_the_packed_arrays():
+    offences = {}
+    for package in PACKAGES:
+        for path in sorted((ROOT / package).rglob("*.py")):
+            rel = path.relative_to(ROOT).as_posix()
+            if rel not in CORE and (found := _offences(path)):
+                offences[rel] = found
+    assert not offences, offences
+
+
+def test_the_check_finds_an_offence(tmp_path):
+    bad = tmp_path / "bad.py"
+    bad.write_text("from mrta_env import kernel\nx = world.RI[:, 5]\n")
+    assert len(_offences(bad)) == 2
