@@ -47,20 +47,14 @@ class Group:
     slot: int
     leader: int
     members: list[int] = field(default_factory=list)
-    formed: int = 0
 
 
 @dataclass
 class ProtocolStats:
-    """Message and round counters of one episode."""
+    """Counters of one episode."""
 
-    elections: int = 0
-    auctions: int = 0
-    rounds: int = 0
-    messages: int = 0
     transfers: int = 0
-    segregations: int = 0
-    aggregations: int = 0
+    """Robots moved between groups by leader-to-leader negotiation (paper 2 §3.2)."""
 
 
 class LeaderAuction(Policy):
@@ -119,13 +113,6 @@ class LeaderAuction(Policy):
         snap = env.unwrapped.snapshot()
         self._known = np.array(snap.known, copy=True)
         self._free_since = {r.index: snap.tick for r in snap.robots}
-
-    def leader_of(self, slot: int) -> int | None:
-        """The leader of the group working task ``slot`` now, if any."""
-        for g in self.groups.values():
-            if g.slot == slot:
-                return g.leader
-        return None
 
     def act(self, env: Any, bids: np.ndarray | None = None) -> dict[str, int]:
         """One decision: elections, auction rounds, negotiation, aggregation; the env actions.
@@ -232,10 +219,8 @@ class LeaderAuction(Policy):
                     cands,
                     key=lambda r: (-self._bid(r, task), self._task_dist(r, task), r.index),
                 )
-                self.groups[task.uid] = Group(task.uid, slot, best.index, [best.index], snap.tick)
+                self.groups[task.uid] = Group(task.uid, slot, best.index, [best.index])
                 self.group_of[best.index] = task.uid
-                self.stats.elections += 1
-                self.stats.messages += len(cands)
 
     def _may_lead(self, robot: RobotView, task: TaskView, snap: Snapshot) -> bool:
         """ "When a robot finds a new task by itself, it will try to lead it" (paper 2 §3.1):
@@ -263,8 +248,6 @@ class LeaderAuction(Policy):
                 bidders = [r for r in free if comps[r.index] == comps[g.leader]]
                 if not bidders:
                     continue
-                self.stats.auctions += 1
-                self.stats.messages += 1 + len(bidders)
                 bids = sorted(
                     ((self._bid(r, task), r) for r in bidders),
                     key=lambda br: (-br[0], self._task_dist(br[1], task), br[1].index),
@@ -279,12 +262,10 @@ class LeaderAuction(Policy):
                     offers.setdefault(r.index, []).append((value, task.priority, -g.slot, g))
             if not offers:
                 return
-            self.stats.rounds += 1
             for robot, choices in offers.items():
                 _, _, _, g = max(choices, key=lambda c: c[:3])
                 g.members.append(robot)
                 self.group_of[robot] = g.uid
-                self.stats.messages += len(choices)
 
     def _segregate(self, snap: Snapshot) -> None:
         """A non-leader that finds an unled task by itself leaves its group (paper 2 §3.1)."""
@@ -299,7 +280,6 @@ class LeaderAuction(Policy):
                 near = self._task_dist(r, t) <= snap.sensor_range
                 if new and near and self._open(t) and t.slot not in led:
                     self._leave(robot)
-                    self.stats.segregations += 1
                     break
 
     def _aggregate(self, snap: Snapshot) -> None:
@@ -322,8 +302,6 @@ class LeaderAuction(Policy):
             )
             g.members.append(r.index)
             self.group_of[r.index] = g.uid
-            self.stats.aggregations += 1
-            self.stats.messages += 1 + len(leaders)
 
     def need(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         """How much a group still needs robots (for aggregation); default: work per member."""

@@ -29,7 +29,7 @@ Information state (paper 3 §3)
 "The information exchanged by communicating robots is the task they are assigned to, the
 distance they have travelled, information about the task costs of other mobile robots they have
 encountered, and the period of last update." Each robot ``i`` keeps one record per robot ``r``
-(itself included), readable as :meth:`DynamicAllocation.belief`:
+(itself included), in arrays of :class:`DynamicAllocation`:
 
 =================================  =========================================================
 ``stamp[i, r]``                    tick of the newest information ``i`` has about ``r``

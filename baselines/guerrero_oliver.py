@@ -76,7 +76,6 @@ class GuerreroOliver(LeaderAuction):
         if interference not in _KINDS:
             raise ValueError(f"interference={interference!r}; allowed: {', '.join(_KINDS)}")
         self.interference = interference
-        self.model_name = model
         explicit = [alpha, beta, gamma]
         if any(v is not None for v in explicit) and not all(v is not None for v in explicit):
             raise ValueError("give all of alpha, beta, gamma or none of them")

@@ -126,7 +126,6 @@ class ThresholdPriority(LeaderAuction):
                         # (giving) group here; eq. 4 below is symmetric in g1 and g2, so the
                         # paper's other naming ("g2 the requesting group") changes nothing there
                         b = self.work_capacity(r, t1, snap) * e2_new
-                        self.stats.messages += 1
                         e1_new = e1_new_cache.setdefault(
                             r.load_capacity, self.energy(g1.members + [robot], t1, snap)
                         )

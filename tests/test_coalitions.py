@@ -180,8 +180,8 @@ def _two_groups(priorities, seed=1):
     snap = env.unwrapped.snapshot()
     t0, t1 = snap.tasks
     pol.groups = {
-        t0.uid: Group(t0.uid, 0, 0, [0, 1, 2, 3, 4], 0),
-        t1.uid: Group(t1.uid, 1, 5, [5], 0),
+        t0.uid: Group(t0.uid, 0, 0, [0, 1, 2, 3, 4]),
+        t1.uid: Group(t1.uid, 1, 5, [5]),
     }
     pol.group_of = {m: g.uid for g in pol.groups.values() for m in g.members}
     return env, pol, snap
