@@ -692,7 +692,7 @@ def make_figures(
         kind = base.tasks.kind
         team = team_label([g.model_dump() for g in base.robots])
     except ConfigError:
-        kind, team = "transport", None
+        kind, team = task_kinds.DEFAULT, None
     ctx = _Ctx(exp=exp, out_dir=Path(out_dir), grid=grid, metrics=metrics, kind=kind, team=team)
     frame = df.assign(_policy=policy_labels(df, exp))
     paths: list[Path] = []

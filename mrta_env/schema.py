@@ -173,7 +173,7 @@ _Weight = Annotated[Whole, Field(ge=1, le=10**6)]
 class TasksConfig(StrictModel):
     """The objects present at once and how they appear."""
 
-    kind: Literal[task_kinds.NAMES] = "transport"  # the registered kinds (mrta_env.task_kinds)
+    kind: Literal[task_kinds.NAMES] = task_kinds.DEFAULT  # the kinds of mrta_env.task_kinds
     count: Annotated[Whole, Field(ge=1, le=1000)] = 3
     weight: _Weight | tuple[_Weight, _Weight] = Field(
         40,

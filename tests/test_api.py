@@ -79,6 +79,16 @@ def test_aec_version_wraps_the_parallel_env():
     assert aec.possible_agents == mrta_env.parallel_env().possible_agents
 
 
+def test_env_and_raw_env_describe_what_they_return():
+    """``env`` returns a wrapped AEC env and says so; it does not carry raw_env's identity."""
+    from pettingzoo import AECEnv
+
+    assert mrta_env.env.__name__ == "env" and mrta_env.raw_env.__name__ == "raw_env"
+    assert mrta_env.env.__doc__ != mrta_env.raw_env.__doc__
+    assert "AEC" in mrta_env.env.__doc__ and not hasattr(mrta_env.env, "__wrapped__")
+    assert isinstance(mrta_env.env(), AECEnv) and isinstance(mrta_env.raw_env(), AECEnv)
+
+
 def masked_actions(env, obs, rng: np.random.Generator) -> dict[str, int]:
     """A seeded choice among the valid actions (the action mask) of every live agent."""
     return {a: int(rng.choice(np.flatnonzero(obs[a]["action_mask"]))) for a in env.agents}

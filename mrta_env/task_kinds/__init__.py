@@ -15,7 +15,7 @@ import pkgutil
 from dataclasses import dataclass
 from typing import Literal
 
-__all__ = ["TaskKind", "KINDS", "NAMES", "get"]
+__all__ = ["TaskKind", "KINDS", "NAMES", "DEFAULT", "get"]
 
 
 @dataclass(frozen=True)
@@ -63,6 +63,8 @@ def _discover() -> dict[str, TaskKind]:
 KINDS: dict[str, TaskKind] = _discover()
 #: the allowed values of ``tasks.kind``
 NAMES: tuple[str, ...] = tuple(KINDS)
+#: the kind of a scenario that names none (papers 1 and 2)
+DEFAULT = "transport"
 
 
 def get(name: str) -> TaskKind:
