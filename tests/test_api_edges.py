@@ -16,8 +16,8 @@ from pettingzoo.test import max_cycles_test, parallel_api_test
 from pettingzoo.utils.wrappers import TerminateIllegalWrapper
 
 import mrta_env
-from mrta_env import kernel as kn
 from mrta_env.config import preset_names
+from mrta_env.kernel import RobotFloat
 from mrta_env.registration import NAMESPACE, PRESET_VERSIONS, versioned_name
 
 
@@ -263,7 +263,7 @@ def _in_contact(env) -> bool:
     """Some pair of robots touches now (centre distance within the sum of radii + Chipmunk's
     default collision slop)."""
     w = env.unwrapped.world
-    p, r = w.positions, w.RF[:, kn.RRAD]
+    p, r = w.positions, w.RF[:, RobotFloat.RADIUS]
     d = np.hypot(*(p[:, None, :] - p[None, :, :]).transpose(2, 0, 1))
     np.fill_diagonal(d, np.inf)
     return bool(np.any(d <= r[:, None] + r[None, :] + 0.1))
