@@ -16,8 +16,9 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
-from mrta_env import task_kinds
 from mrta_env.config_errors import FieldErrors
+from mrta_env.task_kinds import DEFAULT as DEFAULT_KIND
+from mrta_env.task_kinds import NAMES as KIND_NAMES
 
 __all__ = [
     "StrictModel",
@@ -173,7 +174,7 @@ _Weight = Annotated[Whole, Field(ge=1, le=10**6)]
 class TasksConfig(StrictModel):
     """The objects present at once and how they appear."""
 
-    kind: Literal[task_kinds.NAMES] = task_kinds.DEFAULT  # the kinds of mrta_env.task_kinds
+    kind: Literal[KIND_NAMES] = DEFAULT_KIND  # the kinds registered in mrta_env.task_kinds
     count: Annotated[Whole, Field(ge=1, le=1000)] = 3
     weight: _Weight | tuple[_Weight, _Weight] = Field(
         40,

@@ -700,7 +700,8 @@ def test_the_config_layer_imports_only_itself(module):
         elif isinstance(node, ast.ImportFrom) and node.module:
             names.add(node.module)
     ours = {n for n in names if n.split(".")[0] in ("mrta_env", "baselines", "learning", "mrta")}
-    assert ours <= {f"mrta_env.{m}" for m in CONFIG_LAYER}, ours
+    # below the config layer: the task-kind registry, which imports nothing of the project
+    assert ours <= {f"mrta_env.{m}" for m in CONFIG_LAYER} | {"mrta_env.task_kinds"}, ours
 
 
 def test_the_experiment_schema_lives_in_the_application_layer():
