@@ -182,7 +182,15 @@ class BidEnv(ParallelEnv):
         obs, infos = self.base.reset(seed=seed, options=options)
         self.auction.reset(self.base)
         self.agents = list(self.base.agents)
-        return self._observations(obs), infos
+        return self._observations(obs), self._infos(infos)
+
+    @staticmethod
+    def _infos(infos: dict[str, dict]) -> dict[str, dict]:
+        """The base env's infos without its task-choice ``action_mask`` (flat mode): bids are a
+        Box, every bid is valid, and wrappers read that key as a mask of *this* env's actions."""
+        for info in infos.values():
+            info.pop("action_mask", None)
+        return infos
 
     def step(self, actions: dict[str, Any]):
         if not self.agents:
@@ -211,7 +219,7 @@ class BidEnv(ParallelEnv):
             bids[self.agent_index[agent]] = np.clip(b, -1.0, 1.0)
         task_actions = self.auction.act(self.base, bids=bids)
         obs, rewards, terms, truncs, infos = self.base.step(task_actions)
-        for a, info in infos.items():
+        for a, info in self._infos(infos).items():
             info["task_action"] = int(task_actions[a])
         out = self._observations(obs)
         self.agents = list(self.base.agents)

@@ -270,9 +270,12 @@ def _in_contact(env) -> bool:
 
 
 def _env_in_contact(seed: int = 2):
+    # weak robot avoidance (the calibrated preset keeps robots apart): they crowd and touch
     env = mrta_env.parallel_env(
-        "interference", **{"robots.0.count": 8, "env.step_mode": "tick", "world.ticks": 6000}
-    )
+        "interference",
+        **{"robots.0.count": 8, "env.step_mode": "tick", "world.ticks": 6000,
+           "behaviour.avoid_robot_gain": 0.5},
+    )  # fmt: skip
     obs, _ = env.reset(seed=seed)
     contacts = 0
     while True:  # all eight serve the one object: they crowd it and touch

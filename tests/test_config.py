@@ -400,7 +400,7 @@ def test_spawn_without_mode(spawn):
 
 
 def test_ring_without_distance():
-    key, _, why = only_error(refused("deadline", {"tasks.spawn.mode": "ring"}))
+    key, _, why = only_error(refused("deadline", {"tasks.spawn": {"mode": "ring"}}))
     assert key == "tasks.spawn.distance" and "missing" in why
 
 

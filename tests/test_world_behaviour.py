@@ -294,4 +294,4 @@ def test_uniform_spawn_band_keeps_every_object_in_its_distances():
     recs = world.task_records + [r for r in world.current if r is not None]
     assert len(recs) > 10
     d = [r.depot_distance for r in recs]
-    assert 138.0 <= min(d) and max(d) <= 200.0
+    assert min(d) >= 138.0 and max(d) <= 200.0
