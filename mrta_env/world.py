@@ -34,6 +34,8 @@ from mrta_env.records import RobotRecord, TaskRecord, episode_metrics
 __all__ = ["World"]
 
 _WANDER_POOL = 1024
+#: at most this many cells in the robots' neighbour grid
+_MAX_GRID_CELLS = 1 << 20
 
 
 class _BatchIO:
@@ -147,6 +149,9 @@ class World:
         b = cfg.behaviour
         max_r = float(np.max(self.RF[:, RobotFloat.RADIUS]))
         cell = max(b.avoid_robot_range * max_r, 2.0 * max_r + 0.5, 1e-3)
+        # a huge arena with tiny robots would need billions of cells: larger cells find the same
+        # neighbours (every cell still spans the avoidance range), only more candidates per cell
+        cell = max(cell, math.sqrt(self.width * self.height / _MAX_GRID_CELLS))
         self._wander_margin = min(10.0, 0.05 * min(self.width, self.height))
         P = np.zeros(len(Param))
         P[Param.WIDTH], P[Param.HEIGHT] = self.width, self.height

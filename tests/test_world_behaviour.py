@@ -295,3 +295,12 @@ def test_uniform_spawn_band_keeps_every_object_in_its_distances():
     assert len(recs) > 10
     d = [r.depot_distance for r in recs]
     assert min(d) >= 138.0 and max(d) <= 200.0
+
+
+def test_neighbour_grid_stays_bounded_in_the_largest_arena():
+    # 1e5 du a side (the schema's bound) with paper 3's point-sized robots: at most 2**20 cells
+    cfg = load_scenario("dynamic_assignment", {"world.arena": [100000, 100000]})
+    world = World(cfg, np.random.default_rng(0))
+    assert world.grid_head.size <= 1 << 20
+    world.run(20, stop_on_event=False)
+    assert world.tick == 20
