@@ -4,9 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import datetime as _dt
-import os
-import tempfile
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 from baselines.interference_model import (
@@ -25,36 +23,9 @@ from learning.interference.runner import (
     check_grid,
     measure,
 )
-from mrta_env.files import usual_mode
+from mrta_env.files import StagedWrites, usual_mode
 
 # --------------------------------------------------------------------------- writing
-
-
-class _Staging:
-    """Files written to temporary names beside their targets, renamed only by :meth:`commit`."""
-
-    def __init__(self) -> None:
-        self.staged: list[tuple[str, Path]] = []
-
-    def __call__(self, path: Path, write: Callable[[str], None]) -> None:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
-        os.close(fd)
-        self.staged.append((tmp, path))
-        write(tmp)
-        usual_mode(tmp)
-
-    def commit(self) -> None:
-        while self.staged:
-            tmp, path = self.staged[0]
-            os.replace(tmp, path)
-            self.staged.pop(0)
-
-    def abort(self) -> None:
-        for tmp, _ in self.staged:
-            Path(tmp).unlink(missing_ok=True)
-        self.staged.clear()
 
 
 def _fmt_list(values: Sequence[float]) -> str:
@@ -188,7 +159,7 @@ def fit_interference(
     }
     model = model.model_copy(update={"source": source})
     model = InterferenceModel.model_validate(model.model_dump(mode="json"))  # plain, revalidated
-    stage = _Staging()
+    stage = StagedWrites()
     try:
         if table_path is not None:
             stage(Path(table_path), lambda tmp: df.to_csv(tmp, index=False, float_format="%.10g"))

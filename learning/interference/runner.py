@@ -3,15 +3,14 @@ that ``mrta fit-interference`` and ``mrta calibrate-world`` share)."""
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Iterable
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any
 
 import pandas as pd
 
 from mrta_env.geometry import driven_distance
 from mrta_env.papers import work_capacity
+from mrta_env.workers import run_all
 
 DEFAULT_NS: tuple[int, ...] = tuple(range(1, 9))
 DEFAULT_DISTANCES: tuple[float, ...] = (138, 184, 247, 282, 329, 359, 399)
@@ -136,46 +135,17 @@ def measure(
     dotted keys for every episode, e.g. ``{"world.collisions": False}`` for a diagnostic run
     without contacts) are passed to :func:`run_one`.
 
-    ``workers`` processes (``spawn`` start method, so nothing of the parent — threads, numba
-    state, open figures — leaks in); ``workers <= 1`` runs in this process. Rows are sorted by
+    ``workers`` processes of :func:`mrta_env.workers.run_all` (nothing of the parent leaks in;
+    they end with it); ``workers <= 1`` runs in this process. Rows are sorted by
     (n, distance, seed) whatever the completion order, so the frame is deterministic."""
     ns, distances, seeds, ticks = check_grid(ns, distances, seeds, ticks)
     jobs = [(n, d, s) for n in ns for d in distances for s in seeds]
     # big groups first: the longest episodes do not end up alone at the tail of the pool
     jobs.sort(key=lambda j: (-j[0], j[1], j[2]))
-    from tqdm import tqdm
-
-    rows: list[dict] = []
-    bar = tqdm(
-        total=len(jobs),
-        unit="episode",
-        desc="fit-interference",
-        disable=not progress,
-        file=sys.stderr,
-    )
-    try:
-        if workers <= 1:
-            for n, d, s in jobs:
-                rows.append(run_one(n, d, s, ticks, scenario, overrides))
-                bar.update()
-        else:
-            import multiprocessing
-
-            ctx = multiprocessing.get_context("spawn")
-            with ProcessPoolExecutor(max_workers=int(workers), mp_context=ctx) as pool:
-                futures = [
-                    pool.submit(run_one, n, d, s, ticks, scenario, overrides) for n, d, s in jobs
-                ]
-                try:
-                    for fut in as_completed(futures):
-                        rows.append(fut.result())
-                        bar.update()
-                except BaseException:
-                    for f in futures:
-                        f.cancel()
-                    raise
-    finally:
-        bar.close()
+    jobs_args = [(n, d, s, ticks, scenario, overrides) for n, d, s in jobs]
+    rows = run_all(
+        run_one, jobs_args, int(workers), progress=progress, desc="fit-interference"
+    )  # the project's one process pool (mrta_env.workers)
     df = pd.DataFrame(rows, columns=COLUMNS)
     return df.sort_values(["n", "distance", "seed"], ignore_index=True)
 
