@@ -24,6 +24,12 @@ for _name in COMMANDS:
 __all__ = ["app", "main", "COMMANDS"]
 
 
+# the learning commands (`tune`, `fit-intergroup`) live in their own module
+from mrta import learning_cli  # noqa: E402
+
+learning_cli.register(app)
+
+
 def main() -> None:
     """Console entry point (``mrta``)."""
     try:

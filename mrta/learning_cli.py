@@ -1,0 +1,130 @@
+"""The learning commands of the ``mrta`` command line: ``tune`` and ``fit-intergroup``.
+
+:func:`register` adds them to the application of :mod:`mrta.cli`; bad input ends with one
+message on stderr and exit code 2, as everywhere in the CLI.
+"""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+__all__ = ["register"]
+
+
+def _helpers():
+    from mrta import cli
+
+    return cli
+
+
+def tune_cmd(
+    policy: Annotated[
+        str,
+        typer.Argument(
+            help="Policy to tune: guerrero_oliver, threshold_priority, response_threshold, "
+            "bertsekas."
+        ),
+    ] = "guerrero_oliver",
+    space: Annotated[
+        str | None,
+        typer.Option(help="Search space: bins or power (guerrero_oliver); main (the others)."),
+    ] = None,
+    scenario: Annotated[str, typer.Option(help="Preset name or YAML file.")] = "deadline",
+    set_: Annotated[
+        list[str] | None,
+        typer.Option("--set", "-s", help="Dotted scenario override KEY=VALUE; repeatable."),
+    ] = None,
+    train_seeds: Annotated[str, typer.Option(help="Seeds tuned on, e.g. 0-9.")] = "0-9",
+    heldout_seeds: Annotated[
+        str, typer.Option(help="Seeds the result is evaluated on (disjoint from the train seeds).")
+    ] = "100-109",
+    trials: Annotated[
+        int, typer.Option(help="Finished trials the study should hold (resumes add the rest).")
+    ] = 50,
+    storage: Annotated[
+        str | None,
+        typer.Option(
+            help="Optuna storage: sqlite:///FILE, a database URL or a path (default OUT/study.db)."
+        ),
+    ] = None,
+    study: Annotated[
+        str | None, typer.Option(help="Study name (default POLICY-SPACE-SCENARIO).")
+    ] = None,
+    out: Annotated[
+        Path | None, typer.Option(help="Output folder (default runs/tune/POLICY).")
+    ] = None,
+    workers: Annotated[int, typer.Option(help="Processes working on the study.", min=1)] = 1,
+    pruner: Annotated[str, typer.Option(help="median, halving or none.")] = "median",
+    bins: Annotated[int, typer.Option(help="Distances of the bins space (1..7).")] = 3,
+    sampler_seed: Annotated[int, typer.Option(help="Seed of the TPE sampler.")] = 0,
+    objective: Annotated[
+        str | None,
+        typer.Option(
+            help="Metric to optimise (default: deadline_met_rate, tie-break tasks_finished)."
+        ),
+    ] = None,
+    minimize: Annotated[bool, typer.Option(help="Minimise --objective instead.")] = False,
+    progress: Annotated[bool, typer.Option(help="Show a progress bar.")] = True,
+) -> None:
+    """Tune a baseline's parameters with Optuna on training seeds; evaluate the best on
+    held-out seeds; write OUT/tuned.yaml (and OUT/model.yaml for guerrero_oliver)."""
+    from learning.interference import parse_int_list
+    from learning.tune import Objective, TuneError, tune
+    from mrta_env.config import ConfigError
+
+    cli = _helpers()
+    try:
+        overrides = cli._parse_sets(set_ or [])
+        train = _seeds("--train-seeds", train_seeds, parse_int_list)
+        held = _seeds("--heldout-seeds", heldout_seeds, parse_int_list)
+        if trials < 1:
+            raise cli.UsageFailure(f"--trials {trials}: must be >= 1")
+        obj = None
+        if objective is not None:
+            obj = Objective(objective, minimize=minimize)
+            _check_metric(scenario, overrides, objective, cli)
+        out_dir = out if out is not None else Path("runs") / "tune" / policy
+        result = tune(
+            policy, space, scenario, overrides, train, held, trials, storage, study, out_dir,
+            workers, pruner, bins, sampler_seed, obj, progress,
+            command="mrta tune " + " ".join(shlex.quote(a) for a in sys.argv[2:]),
+        )  # fmt: skip
+    except (ConfigError, TuneError, cli.UsageFailure, ValueError) as exc:
+        cli._fail(str(exc))
+    h = result["heldout"]
+    cli.out_console.print(
+        f"best trial {result['trial']} (train {result['train_value']:.4f}); held-out seeds "
+        f"{heldout_seeds}: tuned {h['tuned']['objective']['mean']:.4f}, default "
+        f"{h['default']['objective']['mean']:.4f}, difference {h['difference']['mean']:+.4f} "
+        f"± {h['difference']['ci95'] or float('nan'):.4f}\nspec: {result['spec']}\n"
+        f"wrote {out_dir}/tuned.yaml",
+        highlight=False,
+    )
+
+
+def _seeds(flag: str, text: str, parse) -> list[int]:
+    try:
+        return parse(text)
+    except ValueError as exc:
+        raise ValueError(f"{flag} {exc}") from None
+
+
+def _check_metric(scenario, overrides, metric: str, cli) -> None:
+    import mrta_env
+
+    env = mrta_env.parallel_env(scenario, **overrides)
+    env.reset(seed=0)
+    names = list(env.unwrapped.metrics())
+    env.close()
+    if metric not in names:
+        raise cli.UsageFailure(f"--objective {metric!r}: not a metric; allowed: {', '.join(names)}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the learning commands to ``app``."""
+    app.command("tune")(tune_cmd)

@@ -1,0 +1,186 @@
+"""``mrta tune``: a tiny study writes a model file the auction reads; a study killed mid-way
+resumes from its storage with the earlier trials kept; train and held-out seeds stay apart."""
+
+import os
+import signal
+import subprocess
+import sys
+
+import numpy as np
+import optuna
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+import baselines
+import mrta_env
+from baselines.interference_model import load_model
+from learning.tune import (
+    MODEL_FILE,
+    RESULT_FILE,
+    TuneError,
+    _bin_distances,
+    check_seeds,
+    space,
+    storage_url,
+    tune,
+)
+from mrta.cli import app
+
+#: a tiny deadline scenario: 4 robots, 2 objects, 1500 ticks
+TINY = {"world.ticks": 1500, "robots.0.count": 4, "tasks.count": 2, "tasks.weight": 10}
+
+
+def finished_trials(url: str, name: str) -> list[optuna.trial.FrozenTrial]:
+    study = optuna.load_study(study_name=name, storage=url)
+    states = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
+    return study.get_trials(states=states)
+
+
+def test_tiny_study_writes_a_model_the_auction_reads(tmp_path):
+    out = tmp_path / "tuned"
+    result = tune(
+        "guerrero_oliver", "bins", "deadline", TINY, train_seeds=[0, 1], heldout_seeds=[7, 8],
+        trials=3, out=out, bins=2, pruner="none", progress=False,
+    )  # fmt: skip
+    assert result["trials_finished"] == 3
+    model = load_model(out / MODEL_FILE)
+    # the model holds the best trial's α, β, γ at the two bin distances
+    url = storage_url(out / "study.db")
+    best = optuna.load_study(study_name=result["study"], storage=url).best_trial
+    assert best.number == result["trial"]
+    assert model.polynomial.distances == _bin_distances(2)
+    for i in range(2):
+        a, b, g = model.polynomial.at(model.polynomial.distances[i])
+        assert (a, b, g) == pytest.approx(
+            (best.params[f"alpha_{i}"], best.params[f"beta_{i}"], best.params[f"gamma_{i}"])
+        )
+    assert model.source["tuned"]["train_seeds"] == [0, 1]
+    # the result names the tuned policy, and the auction runs an episode with it
+    written = yaml.safe_load((out / RESULT_FILE).read_text())
+    assert written["spec"] == f"guerrero_oliver:interference=polynomial,model={out / MODEL_FILE}"
+    assert written["heldout_seeds"] == [7, 8]
+    assert set(written["heldout"]) == {"tuned", "default", "difference"}
+    name, params = baselines.parse_policy_spec(written["spec"])
+    policy = baselines.make(name, **params)
+    assert policy.model == model
+    env = mrta_env.parallel_env("deadline", **TINY)
+    env.reset(seed=7)
+    policy.reset(env)
+    while env.agents:
+        env.step(policy.act(env))
+    assert env.unwrapped.metrics()["tasks_finished"] >= 0
+    # the first trial is the shipped model's values (the default is always tried)
+    first = optuna.load_study(study_name=result["study"], storage=url).trials[0]
+    assert first.params == pytest.approx(space("guerrero_oliver", "bins", 2).initial())
+
+
+def test_train_and_heldout_seeds_must_be_disjoint(tmp_path):
+    with pytest.raises(TuneError, match=r"overlap: \[2, 3\]"):
+        check_seeds([0, 1, 2, 3], [2, 3, 4])
+    with pytest.raises(TuneError, match="held-out seeds: empty"):
+        check_seeds([0], [])
+    with pytest.raises(TuneError, match="overlap"):
+        tune("guerrero_oliver", scenario="deadline", overrides=TINY, train_seeds=[0, 1],
+             heldout_seeds=[1], trials=1, out=tmp_path / "t", progress=False)  # fmt: skip
+    assert not (tmp_path / "t").exists()  # refused before anything was written
+    res = CliRunner().invoke(
+        app, ["tune", "--train-seeds", "0-4", "--heldout-seeds", "4-6", "--out", str(tmp_path)]
+    )
+    assert res.exit_code == 2 and "overlap: [4]" in res.output
+
+
+def test_other_baselines_have_spaces_and_bad_names_are_refused():
+    for policy, params in (
+        ("threshold_priority", {"threshold", "aggregation_wait"}),
+        ("response_threshold", {"threshold", "steepness"}),
+        ("bertsekas", {"eps"}),
+    ):
+        sp = space(policy)
+        assert {p.name for p in sp.params} == params
+        init = sp.initial()
+        built = sp.build(init, None)
+        baselines.make(policy, **built)  # the defaults are valid policy parameters
+    with pytest.raises(TuneError, match="tunable: bertsekas, guerrero_oliver"):
+        space("random")
+    with pytest.raises(TuneError, match="no search space 'guerrero_oliver:cubic'"):
+        space("guerrero_oliver", "cubic")
+
+
+def test_response_threshold_is_tuned_the_same_way(tmp_path):
+    result = tune(
+        "response_threshold", None, "deadline", TINY, train_seeds=[0], heldout_seeds=[5],
+        trials=2, out=tmp_path, pruner="none", progress=False,
+    )  # fmt: skip
+    assert result["spec"].startswith("response_threshold:threshold=")
+    name, params = baselines.parse_policy_spec(result["spec"])
+    assert name == "response_threshold" and set(params) == {"threshold", "steepness"}
+    assert not (tmp_path / MODEL_FILE).exists()
+
+
+def test_a_study_made_with_other_settings_is_refused(tmp_path):
+    kw = dict(scenario="deadline", heldout_seeds=[9], trials=1, out=tmp_path, progress=False)
+    tune("response_threshold", overrides=TINY, train_seeds=[0], **kw)
+    with pytest.raises(TuneError, match="train_seeds: stored \\[0\\], given \\[1\\]"):
+        tune("response_threshold", overrides=TINY, train_seeds=[1], study=None, **kw)
+
+
+#: the child of the SIGKILL test: ``tune`` with a hook, installed from outside learning.tune,
+#: that SIGKILLs the process as it starts episode $KILL_AT (counted in this process): a kill
+#: at a known point, in the middle of a trial, with no polling or timing
+KILLED_CHILD = """
+import os, signal, sys
+import learning.tune as lt
+
+kill_at = int(os.environ["KILL_AT"])
+run = lt.run_episode
+started = 0
+
+def run_or_die(job):
+    global started
+    started += 1
+    if started == kill_at:
+        os.kill(os.getpid(), signal.SIGKILL)
+    return run(job)
+
+lt.run_episode = run_or_die
+tiny = {"world.ticks": 1500, "robots.0.count": 4, "tasks.count": 2, "tasks.weight": 10}
+lt.tune("guerrero_oliver", "power", "deadline", tiny, train_seeds=[0, 1], heldout_seeds=[9],
+        trials=int(sys.argv[2]), out=sys.argv[1], pruner="none", progress=False)
+"""
+
+
+def run_child(out, trials: int, kill_at: int) -> subprocess.CompletedProcess:
+    env = {**os.environ, "KILL_AT": str(kill_at)}
+    return subprocess.run(
+        [sys.executable, "-c", KILLED_CHILD, str(out), str(trials)],
+        env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=600,
+    )  # fmt: skip
+
+
+def test_a_killed_study_resumes_with_its_trials_kept(tmp_path):
+    out = tmp_path / "study"
+    url = storage_url(out / "study.db")
+    name = "guerrero_oliver-power-deadline"
+    # 2 seeds per trial: trials 0 and 1 play episodes 1-4; the kill comes as trial 2 starts
+    # its second episode, after it reported its first seed
+    proc = run_child(out, trials=5, kill_at=6)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr.decode()[-2000:]
+    before = finished_trials(url, name)
+    assert [t.number for t in before] == [0, 1]  # trial 2 died after its first seed
+    study = optuna.load_study(study_name=name, storage=url)
+    running = [t for t in study.trials if t.state == optuna.trial.TrialState.RUNNING]
+    assert [t.number for t in running] == [2] and list(running[0].intermediate_values) == [0]
+    assert not (out / RESULT_FILE).exists()  # nothing half-written
+
+    proc = run_child(out, trials=5, kill_at=10**9)  # resumed: runs to the end
+    assert proc.returncode == 0, proc.stderr.decode()[-2000:]
+    after = finished_trials(url, name)
+    assert len(after) == 5
+    kept = {t.number: (t.params, t.value) for t in after}
+    for t in before:  # the trials finished before the kill are kept as they were
+        assert kept[t.number] == (t.params, t.value)
+    assert 2 not in kept  # the killed trial is not counted as finished
+    result = yaml.safe_load((out / RESULT_FILE).read_text())
+    assert result["trials_finished"] == 5
+    assert np.isfinite(result["train_value"])
