@@ -32,6 +32,11 @@ Leaders and auction rounds are those of :mod:`baselines.coalition`. Here:
 authors' simulator); or a path to a model file written by ``mrta fit-interference``. Explicit
 ``alpha``, ``beta``, ``gamma`` (per 1000 ticks, as in Table 1) override the model for every
 distance.
+
+``intergroup`` (optional): the path of an inter-group model file
+(:mod:`baselines.intergroup_model`, written by ``mrta fit-intergroup``): group capacity is
+multiplied by the factor the model gives for the other groups formed now, the inter-group
+utility of paper 1's framework (its future work).
 """
 
 from __future__ import annotations
@@ -46,6 +51,7 @@ from baselines.interference_model import (
     InterferenceModel,
     load_model,
 )
+from baselines.intergroup_model import direction, load_intergroup
 from mrta_env.config import shipped_file
 from mrta_env.papers import work_capacity
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
@@ -68,8 +74,15 @@ class GuerreroOliver(LeaderAuction):
         beta: float | None = None,
         gamma: float | None = None,
         deadline_mode: str = "full",
+        intergroup: str | None = None,
     ):
         super().__init__()
+        if intergroup is not None and not Path(intergroup).is_file():
+            raise ValueError(
+                f"intergroup={intergroup!r}: no inter-group model file there; give the path of "
+                "a file written by `mrta fit-intergroup`"
+            )
+        self.intergroup = None if intergroup is None else load_intergroup(intergroup)
         if deadline_mode not in ("remaining", "full"):
             raise ValueError(f"deadline_mode={deadline_mode!r}; allowed: remaining, full")
         self.deadline_mode = deadline_mode
@@ -124,7 +137,12 @@ class GuerreroOliver(LeaderAuction):
         return work_capacity(robot.load_capacity, robot.speed, snap.driven_distance(robot, task))
 
     def group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
-        """groupCapacity of ``members`` for ``task`` (paper 1, eq. 3 / eq. 7)."""
+        """groupCapacity of ``members`` for ``task`` (paper 1, eq. 3 / eq. 7), times the
+        inter-group factor with ``intergroup``."""
+        cap = self._group_capacity(members, task, snap)
+        return cap if self.intergroup is None else cap * self._intergroup_factor(task, snap)
+
+    def _group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         d = task.depot_distance
         total = sum(self.work_capacity(snap.robots[m], task, snap) for m in members)
         n = len(members)
@@ -133,6 +151,18 @@ class GuerreroOliver(LeaderAuction):
         if self.interference == "exponential":
             return total * self.model.exponential_factor(n, d)  # eq. 7
         return total
+
+    # ------------------------------------------------------------------ inter-group utility
+
+    def _intergroup_factor(self, task: TaskView, snap: Snapshot) -> float:
+        """The model's factor for ``task``'s group given the other groups formed now."""
+        others = [
+            (len(g.members), snap.tasks[g.slot].depot_distance,
+             direction(snap.tasks[g.slot].x, snap.tasks[g.slot].y, snap.depot))
+            for g in self.groups.values() if g.slot != task.slot
+        ]  # fmt: skip
+        own = direction(task.x, task.y, snap.depot)
+        return self.intergroup.factor(task.depot_distance, own, others)
 
     def satisfied(self, members: list[int], task: TaskView, snap: Snapshot) -> bool:
         # paper 1, eq. 1: DL_g = taskWorkLoad / groupCapacity <= DL

@@ -1,0 +1,173 @@
+"""``rollout_planner``: paper 1's auction, with each new group's size chosen by simulation.
+
+A reference policy, not a protocol a robot team could run: at every decision where a leader
+forms a group, the planner lets the ``guerrero_oliver`` auction choose the group as usual, then
+simulates a few candidate sizes around that choice on copies of the whole world and keeps the
+best. It estimates how much deadline-met rate the auction's stop rule leaves on the table (the
+headroom learned utilities are judged against).
+
+For a group the auction formed with n* robots, the candidates are n* + o for o in ``offsets``
+(default −1, 0, +1, +2), in the auction's own ranking: fewer robots = the last ones it added
+are dropped (the leader always stays); more = the next free bidders of the leader's component,
+highest bid first (paper 1, eq. 2). Each candidate is played on a deep copy of the env and of
+the policy for ``horizon`` ticks (default: the task's deadline), every later decision of the
+copy taken by the plain auction, with the candidate's group held at its size. Score: tasks
+finished on time during the horizon, plus ``1e-3`` × weight delivered (progress, as a
+tie-break); ties keep the candidate nearest the auction's choice. New groups of one decision are
+planned one after the other. The real env is never stepped by a rollout: the copies are
+independent (``copy.deepcopy`` of the env, whose world state pickles completely), so the
+episode is the one its actions say.
+
+``decision_ms`` holds the wall time of every planned decision (milliseconds).
+"""
+
+from __future__ import annotations
+
+import copy
+import time
+from typing import Any
+
+from baselines.base import register
+from baselines.coalition import Group
+from baselines.guerrero_oliver import GuerreroOliver
+from learning.episodes import on_time
+from mrta_env.snapshot import RobotView, Snapshot, TaskView
+
+__all__ = ["RolloutPlanner", "PROGRESS_WEIGHT"]
+
+#: weight of one delivered weight unit in the score, against 1 per task finished on time
+PROGRESS_WEIGHT = 1e-3
+
+
+@register("rollout_planner")
+class RolloutPlanner(GuerreroOliver):
+    """Team sizes chosen by rollouts on copies of the world (see the module docstring).
+
+    :param horizon: ticks simulated per candidate (None: the group's task deadline; 1200
+        without a deadline).
+    :param offsets: candidate sizes relative to the auction's choice.
+    :param interference: the auction's interference model (as ``guerrero_oliver``).
+    :param model: the auction's model file (as ``guerrero_oliver``).
+    """
+
+    def __init__(
+        self,
+        horizon: int | None = None,
+        offsets: tuple[int, ...] | list[int] = (-1, 0, 1, 2),
+        interference: str = "polynomial",
+        model: str = "default",
+    ):
+        super().__init__(interference=interference, model=model)
+        if horizon is not None and int(horizon) < 1:
+            raise ValueError(f"horizon={horizon}: must be >= 1 tick or None")
+        offsets = [int(o) for o in offsets]
+        if 0 not in offsets:
+            raise ValueError(f"offsets={offsets}: must contain 0 (the auction's own choice)")
+        self.horizon = None if horizon is None else int(horizon)
+        self.offsets = sorted(set(offsets), key=lambda o: (abs(o), o))  # ties: nearest first
+        self.planning = True
+        self.fixed: dict[int, int] = {}
+        self.decision_ms: list[float] = []
+
+    # ------------------------------------------------------------------ held sizes
+
+    def reset(self, env: Any) -> None:
+        super().reset(env)
+        self.fixed = {}
+        self.decision_ms = []
+
+    def satisfied(self, members: list[int], task: TaskView, snap: Snapshot) -> bool:
+        size = self.fixed.get(task.uid)
+        return super().satisfied(members, task, snap) if size is None else len(members) >= size
+
+    def admits(self, members: list[int], robot: RobotView, task: TaskView, snap: Snapshot) -> bool:
+        size = self.fixed.get(task.uid)
+        if size is None:
+            return super().admits(members, robot, task, snap)
+        return len(members) < size
+
+    def _sync(self, snap: Snapshot) -> None:
+        super()._sync(snap)
+        self.fixed = {uid: n for uid, n in self.fixed.items() if uid in self.groups}
+
+    # ------------------------------------------------------------------ planning
+
+    def act(self, env: Any) -> dict[str, int]:
+        if not self.planning:
+            return super().act(env)
+        before = set(self.groups)
+        super().act(env)  # the auction's own decision
+        snap = env.unwrapped.snapshot()
+        for uid in sorted(set(self.groups) - before, key=lambda u: self.groups[u].slot):
+            t0 = time.perf_counter()
+            self._plan(env, snap, self.groups[uid])
+            self.decision_ms.append(1000.0 * (time.perf_counter() - t0))
+        return self._actions(env, snap)
+
+    def candidates(self, snap: Snapshot, group: Group) -> list[list[int]]:
+        """Member lists of the candidate sizes, in :attr:`offsets` order (see the module
+        docstring); sizes that cannot be formed are left out."""
+        task = snap.tasks[group.slot]
+        comp = snap.components
+        free = [
+            r for r in snap.robots
+            if r.index not in self.group_of and comp[r.index] == comp[group.leader]
+        ]  # fmt: skip
+        ranked = sorted(
+            free, key=lambda r: (-self.bid(r, task, snap), self._task_dist(r, task), r.index)
+        )
+        n = len(group.members)
+        out = []
+        for o in self.offsets:
+            k = n + o
+            if k < 1 or k - n > len(ranked):
+                continue
+            out.append(
+                group.members[:k] if k <= n else group.members + [r.index for r in ranked[: k - n]]
+            )
+        return out
+
+    def _apply(self, group: Group, members: list[int], tick: int) -> None:
+        """Give ``group`` exactly ``members`` and hold it at that size."""
+        for m in group.members:
+            if m not in members:
+                self.group_of.pop(m, None)
+                self._free_since.setdefault(m, tick)
+        for m in members:
+            self.group_of[m] = group.uid
+            self._free_since.pop(m, None)
+        group.members = list(members)
+        self.fixed[group.uid] = len(members)
+
+    def _plan(self, env: Any, snap: Snapshot, group: Group) -> None:
+        task = snap.tasks[group.slot]
+        horizon = self.horizon or task.deadline or 1200
+        base = env.unwrapped.metrics()
+        best, best_score = None, None
+        for members in self.candidates(snap, group):
+            score = self._rollout(env, group.uid, members, horizon, base)
+            if best_score is None or score > best_score:
+                best, best_score = members, score
+        if best is not None:
+            self._apply(group, best, snap.tick)
+
+    def _rollout(
+        self, env: Any, uid: int, members: list[int], horizon: int, base: dict[str, float]
+    ) -> float:
+        """Score of ``members`` for group ``uid``, played on copies for ``horizon`` ticks."""
+        sim = copy.deepcopy(env.unwrapped)
+        policy = copy.deepcopy(self)
+        policy.planning = False
+        policy.decision_ms = []
+        policy._apply(policy.groups[uid], members, sim.unwrapped.world.tick)
+        end = sim.unwrapped.world.tick + horizon
+        actions = policy._actions(sim, sim.unwrapped.snapshot())
+        while sim.agents:
+            sim.step(actions)
+            if sim.unwrapped.world.tick >= end or not sim.agents:
+                break
+            actions = policy.act(sim)
+        m = sim.unwrapped.metrics()
+        sim.close()
+        gained = on_time(m) - on_time(base)
+        return gained + PROGRESS_WEIGHT * (m["weight_delivered"] - base["weight_delivered"])
