@@ -125,6 +125,73 @@ def _check_metric(scenario, overrides, metric: str, cli) -> None:
         raise cli.UsageFailure(f"--objective {metric!r}: not a metric; allowed: {', '.join(names)}")
 
 
+def fit_intergroup_cmd(
+    out: Annotated[Path, typer.Option(help="Model file to write (YAML).")] = Path(
+        "configs/models/intergroup_default.yaml"
+    ),
+    teams: Annotated[
+        str, typer.Option(help="Team layouts, ';'-separated, sizes '+'-joined: 3;3+3;3+3+3.")
+    ] = "2;3;4;5;3+3;2+4;5+3;2+2+2;3+3+3;2+2+2+2",
+    distances: Annotated[
+        str, typer.Option(help="Object-depot distances (ring spawn).")
+    ] = "150,250,350",
+    seeds: Annotated[str, typer.Option(help="Measurement seeds, e.g. 0-1.")] = "0-1",
+    ticks: Annotated[int, typer.Option(help="Ticks per measurement episode.", min=100)] = 10000,
+    workers: Annotated[int, typer.Option(help="Worker processes.", min=1)] = 2,
+    eval_seeds: Annotated[
+        str | None,
+        typer.Option(help="Held-out seeds to compare the auction with and without the model."),
+    ] = None,
+    deadlines: Annotated[str, typer.Option(help="Deadlines of the comparison.")] = "900,1200",
+    eval_ticks: Annotated[
+        int | None, typer.Option(help="Episode length of the comparison (default the preset's).")
+    ] = None,
+    report: Annotated[Path | None, typer.Option(help="Write a markdown report here.")] = None,
+    table: Annotated[Path | None, typer.Option(help="Write the measurements CSV here.")] = None,
+) -> None:
+    """Measure how groups sharing the depot slow each other, fit the inter-group model
+    (guerrero_oliver's intergroup=FILE) and optionally compare the auction with and without it."""
+    from learning.interference import parse_int_list
+    from learning.intergroup import fit_intergroup
+    from mrta_env.config import ConfigError
+
+    cli = _helpers()
+    try:
+        layouts = []
+        for part in filter(None, (p.strip() for p in teams.split(";"))):
+            try:
+                layouts.append(tuple(int(s) for s in part.split("+")))
+            except ValueError:
+                raise cli.UsageFailure(
+                    f"--teams {teams!r}: {part!r} is not '+'-joined team sizes like 3+3"
+                ) from None
+        if not layouts:
+            raise cli.UsageFailure("--teams: give at least one layout")
+        try:
+            dists = [float(d) for d in distances.split(",") if d.strip()]
+        except ValueError:
+            raise cli.UsageFailure(
+                f"--distances {distances!r}: expected numbers, comma-separated"
+            ) from None
+        if not dists or min(dists) <= 0:
+            raise cli.UsageFailure(f"--distances {distances!r}: give positive distances")
+        model, evaluation = fit_intergroup(
+            out, layouts, dists, _seeds("--seeds", seeds, parse_int_list), ticks, workers,
+            None if eval_seeds is None else _seeds("--eval-seeds", eval_seeds, parse_int_list),
+            _seeds("--deadlines", deadlines, parse_int_list), eval_ticks, report, table,
+            command="mrta fit-intergroup " + " ".join(shlex.quote(a) for a in sys.argv[2:]),
+        )  # fmt: skip
+    except (ConfigError, cli.UsageFailure, ValueError) as exc:
+        cli._fail(str(exc))
+    coefs = ", ".join(
+        f"{f} {c:+.4f}" for f, c in zip(model.features, model.coefficients, strict=True)
+    )
+    cli.out_console.print(f"wrote {out}: {coefs}", highlight=False)
+    if report is not None:
+        cli.out_console.print(f"wrote {report}", highlight=False)
+
+
 def register(app: typer.Typer) -> None:
     """Add the learning commands to ``app``."""
     app.command("tune")(tune_cmd)
+    app.command("fit-intergroup")(fit_intergroup_cmd)
