@@ -171,3 +171,124 @@ class RolloutPlanner(GuerreroOliver):
         sim.close()
         gained = on_time(m) - on_time(base)
         return gained + PROGRESS_WEIGHT * (m["weight_delivered"] - base["weight_delivered"])
+
+
+def play(
+    scenario: Any, overrides: dict[str, Any], policy: str, params: dict[str, Any], seed: int
+) -> dict[str, Any]:
+    """One episode of a registered policy: its metrics, and for the planner its planned
+    decisions and their wall time (ms)."""
+    import baselines
+    import mrta_env
+
+    env = mrta_env.parallel_env(scenario, **overrides)
+    pol = baselines.make(policy, **params)
+    env.reset(seed=int(seed))
+    pol.reset(env)
+    t0 = time.perf_counter()
+    while env.agents:
+        env.step(pol.act(env))
+    wall = time.perf_counter() - t0
+    out: dict[str, Any] = {k: float(v) for k, v in env.unwrapped.metrics().items()}
+    out["wall_s"] = wall
+    ms = getattr(pol, "decision_ms", None)
+    if ms is not None:
+        out["decisions"] = len(ms)
+        out["decision_ms_mean"] = float(sum(ms) / len(ms)) if ms else float("nan")
+        out["decision_ms_max"] = float(max(ms)) if ms else float("nan")
+    env.close()
+    return out
+
+
+def _play_job(args: tuple) -> dict[str, Any]:
+    return play(*args)
+
+
+def compare(
+    seeds: list[int],
+    deadlines: list[int] = (900, 1200),
+    horizon: int | None = None,
+    offsets: tuple[int, ...] = (-1, 0, 1, 2),
+    ticks: int | None = None,
+    workers: int = 1,
+    scenario: str = "deadline",
+) -> list[dict[str, Any]]:
+    """The planner against ``guerrero_oliver`` (polynomial, the same auction without planning)
+    on ``seeds`` per deadline: deadline met of each (mean ± 95% CI), the paired difference, and
+    the planner's compute per decision."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    import numpy as np
+
+    from learning.episodes import ci95
+
+    planner = {"horizon": horizon, "offsets": list(offsets)}
+    auction = {"interference": "polynomial"}
+    rows = []
+    for dl in deadlines:
+        ov: dict[str, Any] = {"tasks.deadline": int(dl)}
+        if ticks is not None:
+            ov["world.ticks"] = int(ticks)
+        jobs = [(scenario, ov, "guerrero_oliver", auction, s) for s in seeds]
+        jobs += [(scenario, ov, "rollout_planner", planner, s) for s in seeds]
+        if workers > 1:
+            ctx = multiprocessing.get_context("spawn")
+            with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+                res = list(pool.map(_play_job, jobs))
+        else:
+            res = [_play_job(j) for j in jobs]
+        n = len(seeds)
+        a, p = res[:n], res[n:]
+        row: dict[str, Any] = {"deadline": int(dl), "seeds": list(seeds)}
+        for key, vals in (
+            ("auction", [r["deadline_met_rate"] for r in a]),
+            ("planner", [r["deadline_met_rate"] for r in p]),
+            ("difference", np.subtract([r["deadline_met_rate"] for r in p],
+                                       [r["deadline_met_rate"] for r in a])),
+        ):  # fmt: skip
+            m, h = ci95(vals)
+            row[key] = {"mean": m, "ci95": h}
+        row["tasks_finished"] = {
+            "auction": float(np.mean([r["tasks_finished"] for r in a])),
+            "planner": float(np.mean([r["tasks_finished"] for r in p])),
+        }
+        total_ms = sum(r["decision_ms_mean"] * r["decisions"] for r in p if r["decisions"])
+        decisions = sum(r["decisions"] for r in p)
+        row["decision_ms_mean"] = total_ms / decisions if decisions else float("nan")
+        row["decision_ms_max"] = max(r["decision_ms_max"] for r in p)
+        row["decisions_per_episode"] = decisions / n
+        row["wall_s"] = {
+            "auction": float(np.mean([r["wall_s"] for r in a])),
+            "planner": float(np.mean([r["wall_s"] for r in p])),
+        }
+        rows.append(row)
+    return rows
+
+
+def markdown_report(rows: list[dict[str, Any]], horizon: int | None, offsets) -> str:
+    """The :func:`compare` table as markdown."""
+
+    def pm(v: dict[str, float]) -> str:
+        h = v["ci95"]
+        return f"{v['mean']:.3f} ± {h:.3f}" if h == h else f"{v['mean']:.3f}"
+
+    lines = [
+        "# Rollout planner against the auction",
+        "",
+        f"Horizon: {horizon or 'the task deadline'} ticks; candidate offsets {list(offsets)}.",
+        "",
+        "| deadline | guerrero_oliver | rollout_planner | difference (paired) | objects | "
+        "decisions / episode | ms / decision (mean, max) | s / episode (auction, planner) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['deadline']} | {pm(r['auction'])} | {pm(r['planner'])} | "
+            f"{pm(r['difference'])} | {r['tasks_finished']['auction']:.1f} / "
+            f"{r['tasks_finished']['planner']:.1f} | {r['decisions_per_episode']:.0f} | "
+            f"{r['decision_ms_mean']:.0f}, {r['decision_ms_max']:.0f} | "
+            f"{r['wall_s']['auction']:.1f}, {r['wall_s']['planner']:.1f} |"
+        )
+    lines += ["", f"Seeds: {rows[0]['seeds']}." if rows else ""]
+    return "\n".join(lines) + "\n"

@@ -1,4 +1,5 @@
-"""The learning commands of the ``mrta`` command line: ``tune`` and ``fit-intergroup``.
+"""The learning commands of the ``mrta`` command line: ``tune``, ``fit-intergroup`` and
+``compare-planner``.
 
 :func:`register` adds them to the application of :mod:`mrta.cli`; bad input ends with one
 message on stderr and exit code 2, as everywhere in the CLI.
@@ -191,7 +192,52 @@ def fit_intergroup_cmd(
         cli.out_console.print(f"wrote {report}", highlight=False)
 
 
+def compare_planner_cmd(
+    seeds: Annotated[str, typer.Option(help="Episode seeds, e.g. 100-103.")] = "100-103",
+    deadlines: Annotated[str, typer.Option(help="Deadlines, comma-separated.")] = "900,1200",
+    horizon: Annotated[
+        int | None, typer.Option(help="Ticks per rollout (default: the task deadline).", min=1)
+    ] = None,
+    offsets: Annotated[
+        str, typer.Option(help="Candidate sizes around the auction's.")
+    ] = "-1,0,1,2",
+    ticks: Annotated[
+        int | None, typer.Option(help="Episode length (default the preset's).", min=1)
+    ] = None,
+    workers: Annotated[int, typer.Option(help="Episodes run at once.", min=1)] = 2,
+    report: Annotated[Path | None, typer.Option(help="Write the markdown table here.")] = None,
+) -> None:
+    """Play rollout_planner and guerrero_oliver on the same deadline episodes; print deadline
+    met (mean ± 95% CI), the paired difference and the planner's compute per decision."""
+    from learning.interference import parse_int_list
+    from learning.planner import compare, markdown_report
+    from mrta_env.config import ConfigError
+    from mrta_env.files import atomic_write_text
+
+    cli = _helpers()
+    try:
+        try:
+            offs = [int(o) for o in offsets.split(",") if o.strip()]
+        except ValueError:
+            raise cli.UsageFailure(
+                f"--offsets {offsets!r}: expected integers, comma-separated"
+            ) from None
+        if 0 not in offs:
+            raise cli.UsageFailure(f"--offsets {offsets!r}: must contain 0 (the auction's choice)")
+        rows = compare(
+            _seeds("--seeds", seeds, parse_int_list), _seeds("--deadlines", deadlines, parse_int_list),
+            horizon, tuple(offs), ticks, workers,
+        )  # fmt: skip
+    except (ConfigError, cli.UsageFailure, ValueError) as exc:
+        cli._fail(str(exc))
+    text = markdown_report(rows, horizon, offs)
+    if report is not None:
+        atomic_write_text(report, text)
+    print(text)
+
+
 def register(app: typer.Typer) -> None:
     """Add the learning commands to ``app``."""
     app.command("tune")(tune_cmd)
     app.command("fit-intergroup")(fit_intergroup_cmd)
+    app.command("compare-planner")(compare_planner_cmd)
