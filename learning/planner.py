@@ -15,8 +15,10 @@ copy taken by the plain auction, with the candidate's group held at its size. Sc
 finished on time during the horizon, plus ``1e-3`` × weight delivered (progress, as a
 tie-break); ties keep the candidate nearest the auction's choice. New groups of one decision are
 planned one after the other. The real env is never stepped by a rollout: the copies are
-independent (``copy.deepcopy`` of the env, whose world state pickles completely), so the
-episode is the one its actions say.
+independent (``copy.deepcopy`` of the env), so the episode is the one its actions say. Every
+candidate starts from an identical copy; a copy continues exactly as the real world would only
+as far as the env's deep copy keeps the physics engine's contact state (where it does not, a
+rollout is a close estimate, equally so for every candidate).
 
 ``decision_ms`` holds the wall time of every planned decision (milliseconds).
 """

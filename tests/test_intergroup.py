@@ -113,3 +113,20 @@ def test_factor_is_clipped_and_features_are_named():
     assert m.factor(200.0, 0.0, []) == 1.0
     x = features(["robots_aligned"], 200.0, 0.0, [(4, 100.0, math.pi)])
     assert x == [0.0]  # an object on the other side of the depot shares no path
+
+
+def test_cli_refuses_bad_input_before_measuring(tmp_path):
+    from typer.testing import CliRunner
+
+    from mrta.cli import app
+
+    out = tmp_path / "ig.yaml"
+    run = CliRunner().invoke
+    res = run(app, ["fit-intergroup", "--out", str(out), "--teams", "3;3+x"])
+    assert res.exit_code == 2 and "'3+x' is not '+'-joined team sizes" in res.output
+    res = run(app, ["fit-intergroup", "--out", str(out), "--teams", "3+3"])
+    assert res.exit_code == 2 and "sizes [3] are measured with others but never alone" in res.output
+    res = run(app, ["fit-intergroup", "--out", str(out), "--teams", "3;3+3", "--seeds", "0-1",
+                    "--eval-seeds", "1-2"])  # fmt: skip
+    assert res.exit_code == 2 and "evaluation seeds [1] are also measurement seeds" in res.output
+    assert not out.exists()

@@ -107,3 +107,12 @@ def test_bad_parameters_are_refused():
         baselines.make("rollout_planner", offsets=[1, 2])
     with pytest.raises(ValueError, match="horizon"):
         baselines.make("rollout_planner", horizon=0)
+
+
+def test_compare_planner_cli_refuses_offsets_without_the_auctions_choice():
+    from typer.testing import CliRunner
+
+    from mrta.cli import app
+
+    res = CliRunner().invoke(app, ["compare-planner", "--offsets", "1,2"])
+    assert res.exit_code == 2 and "must contain 0" in res.output
