@@ -275,10 +275,11 @@ def markdown_report(rows: list[dict[str, Any]], horizon: int | None, offsets) ->
         h = v["ci95"]
         return f"{v['mean']:.3f} ± {h:.3f}" if h == h else f"{v['mean']:.3f}"
 
+    horizon_text = f"{horizon} ticks" if horizon else "the task's deadline"
     lines = [
         "# Rollout planner against the auction",
         "",
-        f"Horizon: {horizon or 'the task deadline'} ticks; candidate offsets {list(offsets)}.",
+        f"Horizon: {horizon_text}; candidate offsets {list(offsets)}.",
         "",
         "| deadline | guerrero_oliver | rollout_planner | difference (paired) | objects | "
         "decisions / episode | ms / decision (mean, max) | s / episode (auction, planner) |",
