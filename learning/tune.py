@@ -25,7 +25,9 @@ worse than the default on the training seeds.
 **Objective** (:class:`Objective`): the mean over the *training* seeds of ``metric + 1e-4 ×
 tiebreak``; on a scenario with deadlines ``deadline_met_rate`` with ``tasks_finished`` as
 tie-break (maximised), without deadlines ``weight_delivered`` (maximised), on ``visit`` tasks
-``distance_total`` (minimised). After each seed the running mean is reported to Optuna, so a
+``distance_total`` (minimised). ``on_time`` (the number of tasks finished by their deadline)
+is also accepted: ``deadline_met_rate`` counts finished tasks only, so parameters that leave
+some objects unserved can raise it while meeting fewer deadlines. After each seed the running mean is reported to Optuna, so a
 pruner (median by default) stops hopeless trials early.
 
 **Storage**: any Optuna storage URL (``sqlite:///FILE``, a database server URL); a plain path
@@ -52,8 +54,11 @@ import contextlib
 import datetime as _dt
 import math
 import multiprocessing
+import os
 import sys
 import tempfile
+import threading
+import time
 import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -62,7 +67,7 @@ from typing import Any
 
 import numpy as np
 
-from learning.episodes import EpisodeJob, ci95, run_episode, run_episodes
+from learning.episodes import EpisodeJob, ci95, on_time, run_episode, run_episodes
 
 __all__ = [
     "Param",
@@ -348,16 +353,24 @@ class Objective:
     minimize: bool = False
 
     def value(self, metrics: Mapping[str, float]) -> float:
-        m = float(metrics[self.metric])
+        m = _metric(metrics, self.metric)
         if math.isnan(m):  # nothing qualified (no task with a deadline finished): the worst
             m = math.inf if self.minimize else 0.0
-        t = float(metrics[self.tiebreak]) if self.tiebreak else 0.0
+        t = _metric(metrics, self.tiebreak) if self.tiebreak else 0.0
         t = 0.0 if math.isnan(t) else t
         return m + (-1.0 if self.minimize else 1.0) * TIEBREAK_WEIGHT * t
 
     def describe(self) -> str:
         tb = f" + {TIEBREAK_WEIGHT:g} x {self.tiebreak}" if self.tiebreak else ""
         return f"{'minimize' if self.minimize else 'maximize'} {self.metric}{tb}"
+
+
+#: objective names computed from the metrics rather than read from them
+DERIVED = {"on_time": "tasks finished by their deadline (the lateness bins at or below 0)"}
+
+
+def _metric(metrics: Mapping[str, float], name: str) -> float:
+    return on_time(metrics) if name == "on_time" else float(metrics[name])
 
 
 def default_objective(scenario: Any, overrides: Mapping[str, Any] | None = None) -> Objective:
@@ -502,15 +515,25 @@ def _evaluate_trial(st: _Settings, sp: SearchSpace, trial) -> float:
                 EpisodeJob(st.scenario, dict(st.overrides), sp.policy, params, seed)
             )
             total += st.objective.value(metrics)
-            trial.set_user_attr(f"seed_{seed}", {k: metrics[k] for k in _reported(st.objective)})
+            trial.set_user_attr(f"seed_{seed}", _reported(st.objective, metrics))
             trial.report(total / (i + 1), step=i)
             if i + 1 < len(st.train_seeds) and trial.should_prune():
                 raise optuna.TrialPruned()
     return total / len(st.train_seeds)
 
 
-def _reported(obj: Objective) -> list[str]:
-    return [m for m in (obj.metric, obj.tiebreak) if m]
+#: metrics always reported beside the objective's, where the scenario has them
+_ALSO = ("deadline_met_rate", "tasks_finished", "on_time")
+
+
+def _reported(obj: Objective, metrics: Mapping[str, float]) -> dict[str, float]:
+    """The objective's metrics and :data:`_ALSO` (those ``metrics`` define)."""
+    names = dict.fromkeys([m for m in (obj.metric, obj.tiebreak) if m] + list(_ALSO))
+    out = {}
+    for m in names:
+        if m in metrics or (m in DERIVED and "lateness_le_-0.1" in metrics):
+            out[m] = _metric(metrics, m)
+    return out
 
 
 def _optimize(st: _Settings, worker: int, bar: Any = None) -> None:
@@ -549,7 +572,16 @@ def _best_text(study) -> str:
         return ""
 
 
-def _worker_main(st: _Settings, worker: int) -> None:  # pragma: no cover - runs in a child
+def _worker_main(st: _Settings, worker: int, parent: int) -> None:  # pragma: no cover - child
+    """A worker process: it ends at once if its parent dies (its running trial is then
+    marked stale by the heartbeat and retried), so no worker outlives the ``tune`` run."""
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True).start()
     _optimize(st, worker)
 
 
@@ -654,7 +686,7 @@ def tune(
     ctx = multiprocessing.get_context("spawn")
     try:
         for w in range(1, workers):
-            p = ctx.Process(target=_worker_main, args=(st, w), daemon=True)
+            p = ctx.Process(target=_worker_main, args=(st, w, os.getpid()), daemon=True)
             p.start()
             procs.append(p)
         with tqdm(
@@ -711,12 +743,12 @@ def _finish(st, sp, best, heldout, out: Path, workers: int, command, progress) -
         results = run_episodes(jobs, workers)
     n = len(heldout)
     tuned_m, default_m = results[:n], results[n:]
-    metrics = _reported(st.objective)
 
     def summary(rows: list[dict[str, float]]) -> dict[str, Any]:
         out_ = {}
-        for m in metrics:
-            mean, half = ci95([r[m] for r in rows])
+        reported = [_reported(st.objective, r) for r in rows]
+        for m in reported[0]:
+            mean, half = ci95([r[m] for r in reported])
             out_[m] = {"mean": mean, "ci95": half}
         mean, half = ci95([st.objective.value(r) for r in rows])
         out_["objective"] = {"mean": mean, "ci95": half}

@@ -66,7 +66,8 @@ def tune_cmd(
     objective: Annotated[
         str | None,
         typer.Option(
-            help="Metric to optimise (default: deadline_met_rate, tie-break tasks_finished)."
+            help="Metric to optimise, or on_time (tasks finished by their deadline); default: "
+            "deadline_met_rate, tie-break tasks_finished."
         ),
     ] = None,
     minimize: Annotated[bool, typer.Option(help="Minimise --objective instead.")] = False,
@@ -122,8 +123,11 @@ def _check_metric(scenario, overrides, metric: str, cli) -> None:
     env.reset(seed=0)
     names = list(env.unwrapped.metrics())
     env.close()
-    if metric not in names:
-        raise cli.UsageFailure(f"--objective {metric!r}: not a metric; allowed: {', '.join(names)}")
+    from learning.tune import DERIVED
+
+    if metric not in names and metric not in DERIVED:
+        allowed = ", ".join([*DERIVED, *names])
+        raise cli.UsageFailure(f"--objective {metric!r}: not a metric; allowed: {allowed}")
 
 
 def fit_intergroup_cmd(

@@ -184,3 +184,17 @@ def test_a_killed_study_resumes_with_its_trials_kept(tmp_path):
     result = yaml.safe_load((out / RESULT_FILE).read_text())
     assert result["trials_finished"] == 5
     assert np.isfinite(result["train_value"])
+
+
+def test_objectives():
+    from learning.tune import Objective, default_objective
+
+    m = {"deadline_met_rate": 0.5, "tasks_finished": 8.0, "lateness_le_-0.1": 3.0,
+         "lateness_-0.1_0.0": 1.0, "distance_total": 10.0}  # fmt: skip
+    assert default_objective("deadline") == Objective("deadline_met_rate", "tasks_finished")
+    assert Objective("deadline_met_rate", "tasks_finished").value(m) == pytest.approx(0.5008)
+    assert Objective("on_time").value(m) == 4.0  # the finished tasks that met the deadline
+    nothing = {**m, "deadline_met_rate": float("nan"), "tasks_finished": 0.0}
+    assert Objective("deadline_met_rate", "tasks_finished").value(nothing) == 0.0
+    assert default_objective("dynamic_assignment") == Objective("distance_total", minimize=True)
+    assert default_objective("priorities") == Objective("weight_delivered")
