@@ -6,9 +6,9 @@ features:
 - robots_aligned
 - robots_own_near
 coefficients:
-- -0.00900294994607182
-- -0.017151162372878618
-- 0.01589374940445962
+- 0.018745878538108204
+- -0.026454056195635865
+- -0.02545840983413924
 floor: 0.1
 ceiling: 1.0
 source:
@@ -37,64 +37,64 @@ source:
     runs/intergroup/REPORT.md --table runs/intergroup/measurements.csv
   date: '2026-12-14'
   fit:
-    rows: 856
-    rmse: 0.02807242542739503
-    r2: 0.020936945530017792
+    rows: 861
+    rmse: 0.027372966083537856
+    r2: 0.00863598781601993
   mean_factor:
   - config: 2+2+2
     distance: 150.0
-    factor: 0.9969051066889447
+    factor: 0.9877535159452795
   - config: 2+2+2
     distance: 250.0
-    factor: 0.9913294701590828
+    factor: 0.9974314665555306
   - config: 2+2+2
     distance: 350.0
-    factor: 0.9958432818073817
+    factor: 0.9927029181560078
   - config: 2+2+2+2
     distance: 150.0
-    factor: 0.9925251839515385
+    factor: 0.9835389170159966
   - config: 2+2+2+2
     distance: 250.0
-    factor: 0.9846662884351601
+    factor: 0.9946280593325877
   - config: 2+2+2+2
     distance: 350.0
-    factor: 0.9903191092193698
+    factor: 0.9932080571336594
   - config: 2+4
     distance: 150.0
-    factor: 1.0022437959823616
+    factor: 0.9962497627776904
   - config: 2+4
     distance: 250.0
-    factor: 0.994452991204916
+    factor: 0.9959951474156933
   - config: 2+4
     distance: 350.0
-    factor: 0.9991129958773278
+    factor: 0.9958841951737488
   - config: 3+3
     distance: 150.0
-    factor: 1.0097277557986495
+    factor: 1.008396401693747
   - config: 3+3
     distance: 250.0
-    factor: 0.9970381190031389
+    factor: 0.9947146118526631
   - config: 3+3
     distance: 350.0
-    factor: 0.9941514068588395
+    factor: 0.9996595693051998
   - config: 3+3+3
     distance: 150.0
-    factor: 0.9990503525277883
+    factor: 1.0086051549689286
   - config: 3+3+3
     distance: 250.0
-    factor: 0.9917827405584619
+    factor: 0.9921881248582575
   - config: 3+3+3
     distance: 350.0
-    factor: 0.9861147448919433
+    factor: 0.9952095114051455
   - config: 5+3
     distance: 150.0
-    factor: 0.9919300889625364
+    factor: 0.9936361430824311
   - config: 5+3
     distance: 250.0
-    factor: 0.9967148915993111
+    factor: 0.9883043554506435
   - config: 5+3
     distance: 350.0
-    factor: 0.9966308096916592
+    factor: 0.9964275678300676
   evaluation:
   - deadline: 900
     seeds:
@@ -105,20 +105,20 @@ source:
     - 104
     - 105
     without:
-      mean: 0.28340502414051294
-      ci95: 0.04557424278312824
+      mean: 0.18079742646313526
+      ci95: 0.04293771659879426
     with:
-      mean: 0.31359328445668994
-      ci95: 0.03796170973512088
+      mean: 0.1742076623286042
+      ci95: 0.025331699732189975
     difference:
-      mean: 0.03018826031617706
-      ci95: 0.06910895399292477
+      mean: -0.006589764134531037
+      ci95: 0.029313983181498367
     tasks_finished:
-      without: 82.16666666666667
-      with: 83.83333333333333
+      without: 82.66666666666667
+      with: 82.16666666666667
     mean_coalition:
-      without: 6.400748891405601
-      with: 6.4124232613941246
+      without: 3.8815649769912217
+      with: 3.898526107949728
   - deadline: 1200
     seeds:
     - 100
@@ -128,17 +128,17 @@ source:
     - 104
     - 105
     without:
-      mean: 0.5734352550686763
-      ci95: 0.09199473892232489
+      mean: 0.38960743407528886
+      ci95: 0.06868112542778752
     with:
-      mean: 0.6271115048945818
-      ci95: 0.07375762806966613
+      mean: 0.4389198524397046
+      ci95: 0.04259854232244088
     difference:
-      mean: 0.053676249825905464
-      ci95: 0.04043470116275274
+      mean: 0.04931241836441582
+      ci95: 0.07419509619817403
     tasks_finished:
-      without: 83.33333333333333
-      with: 86.33333333333333
+      without: 77.33333333333333
+      with: 79.33333333333333
     mean_coalition:
-      without: 5.113267378688108
-      with: 4.944887497779392
+      without: 3.127844905390708
+      with: 3.1089070961239513
