@@ -33,7 +33,8 @@ authors' simulator); or a path to a model file written by ``mrta fit-interferenc
 ``alpha``, ``beta``, ``gamma`` (per 1000 ticks, as in Table 1) override the model for every
 distance.
 
-``intergroup`` (optional): the path of an inter-group model file
+``intergroup`` (optional): ``"default"`` (the model shipped in
+``configs/models/intergroup_default.yaml``) or the path of an inter-group model file
 (:mod:`baselines.intergroup_model`, written by ``mrta fit-intergroup``): group capacity is
 multiplied by the factor the model gives for the other groups formed now, the inter-group
 utility of paper 1's framework (its future work).
@@ -51,7 +52,7 @@ from baselines.interference_model import (
     InterferenceModel,
     load_model,
 )
-from baselines.intergroup_model import direction, load_intergroup
+from baselines.intergroup_model import direction, intergroup_from_spec
 from mrta_env.config import shipped_file
 from mrta_env.papers import work_capacity
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
@@ -77,12 +78,7 @@ class GuerreroOliver(LeaderAuction):
         intergroup: str | None = None,
     ):
         super().__init__()
-        if intergroup is not None and not Path(intergroup).is_file():
-            raise ValueError(
-                f"intergroup={intergroup!r}: no inter-group model file there; give the path of "
-                "a file written by `mrta fit-intergroup`"
-            )
-        self.intergroup = None if intergroup is None else load_intergroup(intergroup)
+        self.intergroup = None if intergroup is None else intergroup_from_spec(intergroup)
         if deadline_mode not in ("remaining", "full"):
             raise ValueError(f"deadline_mode={deadline_mode!r}; allowed: remaining, full")
         self.deadline_mode = deadline_mode

@@ -33,7 +33,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from mrta_env.config import read_yaml, validate
+from mrta_env.config import read_yaml, shipped_file, validate
 from mrta_env.files import atomic_write_text
 
 __all__ = [
@@ -42,11 +42,15 @@ __all__ = [
     "Other",
     "features",
     "load_intergroup",
+    "intergroup_from_spec",
+    "DEFAULT_INTERGROUP_PATH",
     "save_intergroup",
     "INTERGROUP_FORMAT",
 ]
 
 INTERGROUP_FORMAT = "mrta-intergroup-model/1"
+#: the model fitted on this world and shipped (``intergroup=default``)
+DEFAULT_INTERGROUP_PATH = shipped_file("models", "intergroup_default")
 
 #: another group: (robots, object-depot distance, direction of the object seen from the depot)
 Other = tuple[int, float, float]
@@ -120,6 +124,18 @@ def load_intergroup(path: str | Path) -> IntergroupModel:
     """Read and validate an inter-group model file; a bad file raises ``ConfigError``."""
     data = read_yaml(Path(path), "inter-group model")
     return validate(IntergroupModel, data, f"inter-group model {path}")
+
+
+def intergroup_from_spec(spec: str | Path) -> IntergroupModel:
+    """The model named by the auction's ``intergroup`` parameter: ``"default"`` (the shipped
+    model) or the path of a model file; a missing file raises ``ValueError`` naming it."""
+    path = DEFAULT_INTERGROUP_PATH if str(spec) == "default" else Path(spec)
+    if not path.is_file():
+        raise ValueError(
+            f"intergroup={str(spec)!r}: no inter-group model file at {path}; use 'default' or "
+            "the path of a file written by `mrta fit-intergroup`"
+        )
+    return load_intergroup(path)
 
 
 def save_intergroup(model: IntergroupModel, path: str | Path) -> None:

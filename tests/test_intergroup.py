@@ -107,6 +107,8 @@ def test_model_files_are_validated(tmp_path):
         load_intergroup(bad)
     with pytest.raises(ValueError, match="intergroup='/no/such.yaml'"):
         baselines.make("guerrero_oliver", interference="polynomial", intergroup="/no/such.yaml")
+    shipped = baselines.make("guerrero_oliver", interference="polynomial", intergroup="default")
+    assert shipped.intergroup.features == list(FEATURE_NAMES)
 
 
 def test_factor_is_clipped_and_features_are_named():
