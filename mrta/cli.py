@@ -1,5 +1,5 @@
 """The ``mrta`` command line: run an episode, list presets and policies, sweep, reproduce a
-paper, fit the interference model, calibrate the world, train a policy, benchmark.
+paper, fit the interference model, calibrate the world, train a policy, tune baselines, benchmark.
 
 Every bad input (scenario file, override, policy, argument, output path) ends with one message
 on stderr and exit code 2; nothing is written half-way (:mod:`mrta_env.files`). The app and
@@ -17,17 +17,11 @@ from mrta.app import UsageFailure, app, err_console
 
 #: the modules of mrta.commands, in the order `mrta --help` lists their commands; importing one
 #: registers its commands on `app`
-COMMANDS = ("run", "listing", "sweeps", "fit", "calibrate", "train", "bench")
+COMMANDS = ("run", "listing", "sweeps", "fit", "calibrate", "train", "learning", "bench")
 for _name in COMMANDS:
     importlib.import_module(f"mrta.commands.{_name}")
 
 __all__ = ["app", "main", "COMMANDS"]
-
-
-# the learning commands (`tune`, `fit-intergroup`) live in their own module
-from mrta import learning_cli  # noqa: E402
-
-learning_cli.register(app)
 
 
 def main() -> None:

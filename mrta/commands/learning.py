@@ -1,9 +1,5 @@
-"""The learning commands of the ``mrta`` command line: ``tune``, ``fit-intergroup`` and
-``compare-planner``.
-
-:func:`register` adds them to the application of :mod:`mrta.cli`; bad input ends with one
-message on stderr and exit code 2, as everywhere in the CLI.
-"""
+"""``mrta tune``, ``mrta fit-intergroup``, ``mrta compare-planner``: the learning commands
+(:mod:`learning.tune`, :mod:`learning.intergroup`, :mod:`learning.planner`)."""
 
 from __future__ import annotations
 
@@ -14,15 +10,15 @@ from typing import Annotated
 
 import typer
 
-__all__ = ["register"]
+from mrta.app import UsageFailure, app, out_console, parse_int_list, parse_sets, user_errors
+from mrta_env.files import check_output_path
+
+__all__ = ["tune_cmd", "fit_intergroup_cmd", "compare_planner_cmd"]
+
+MAX_SEEDS = 10_000
 
 
-def _helpers():
-    from mrta import cli
-
-    return cli
-
-
+@app.command("tune")
 def tune_cmd(
     policy: Annotated[
         str,
@@ -75,31 +71,27 @@ def tune_cmd(
 ) -> None:
     """Tune a baseline's parameters with Optuna on training seeds; evaluate the best on
     held-out seeds; write OUT/tuned.yaml (and OUT/model.yaml for guerrero_oliver)."""
-    from learning.interference import parse_int_list
-    from learning.tune import Objective, TuneError, tune
-    from mrta_env.config import ConfigError
+    from learning.tune import Objective, tune
 
-    cli = _helpers()
-    try:
-        overrides = cli._parse_sets(set_ or [])
-        train = _seeds("--train-seeds", train_seeds, parse_int_list)
-        held = _seeds("--heldout-seeds", heldout_seeds, parse_int_list)
+    with user_errors():
+        overrides = parse_sets(set_ or [])
+        train = _seeds("--train-seeds", train_seeds)
+        held = _seeds("--heldout-seeds", heldout_seeds)
         if trials < 1:
-            raise cli.UsageFailure(f"--trials {trials}: must be >= 1")
+            raise UsageFailure(f"--trials {trials}: must be >= 1")
         obj = None
         if objective is not None:
             obj = Objective(objective, minimize=minimize)
-            _check_metric(scenario, overrides, objective, cli)
+            _check_metric(scenario, overrides, objective)
         out_dir = out if out is not None else Path("runs") / "tune" / policy
+        check_output_path(out_dir, "--out", kind="folder")
         result = tune(
             policy, space, scenario, overrides, train, held, trials, storage, study, out_dir,
             workers, pruner, bins, sampler_seed, obj, progress,
             command="mrta tune " + " ".join(shlex.quote(a) for a in sys.argv[2:]),
         )  # fmt: skip
-    except (ConfigError, TuneError, cli.UsageFailure, ValueError) as exc:
-        cli._fail(str(exc))
     h = result["heldout"]
-    cli.out_console.print(
+    out_console.print(
         f"best trial {result['trial']} (train {result['train_value']:.4f}); held-out seeds "
         f"{heldout_seeds}: tuned {h['tuned']['objective']['mean']:.4f}, default "
         f"{h['default']['objective']['mean']:.4f}, difference {h['difference']['mean']:+.4f} "
@@ -109,14 +101,11 @@ def tune_cmd(
     )
 
 
-def _seeds(flag: str, text: str, parse) -> list[int]:
-    try:
-        return parse(text)
-    except ValueError as exc:
-        raise ValueError(f"{flag} {exc}") from None
+def _seeds(flag: str, text: str) -> list[int]:
+    return parse_int_list(text, flag, 0, 2**63 - 1, max_count=MAX_SEEDS)
 
 
-def _check_metric(scenario, overrides, metric: str, cli) -> None:
+def _check_metric(scenario, overrides, metric: str) -> None:
     import mrta_env
 
     env = mrta_env.parallel_env(scenario, **overrides)
@@ -127,9 +116,10 @@ def _check_metric(scenario, overrides, metric: str, cli) -> None:
 
     if metric not in names and metric not in DERIVED:
         allowed = ", ".join([*DERIVED, *names])
-        raise cli.UsageFailure(f"--objective {metric!r}: not a metric; allowed: {allowed}")
+        raise UsageFailure(f"--objective {metric!r}: not a metric; allowed: {allowed}")
 
 
+@app.command("fit-intergroup")
 def fit_intergroup_cmd(
     out: Annotated[Path, typer.Option(help="Model file to write (YAML).")] = Path(
         "configs/models/intergroup_default.yaml"
@@ -156,46 +146,47 @@ def fit_intergroup_cmd(
 ) -> None:
     """Measure how groups sharing the depot slow each other, fit the inter-group model
     (guerrero_oliver's intergroup=FILE) and optionally compare the auction with and without it."""
-    from learning.interference import parse_int_list
     from learning.intergroup import fit_intergroup
-    from mrta_env.config import ConfigError
 
-    cli = _helpers()
-    try:
+    with user_errors():
         layouts = []
         for part in filter(None, (p.strip() for p in teams.split(";"))):
             try:
                 layouts.append(tuple(int(s) for s in part.split("+")))
             except ValueError:
-                raise cli.UsageFailure(
+                raise UsageFailure(
                     f"--teams {teams!r}: {part!r} is not '+'-joined team sizes like 3+3"
                 ) from None
         if not layouts:
-            raise cli.UsageFailure("--teams: give at least one layout")
+            raise UsageFailure("--teams: give at least one layout")
+        check_output_path(out, "--out", suffixes=(".yaml", ".yml"))
+        if report is not None:
+            check_output_path(report, "--report", suffixes=(".md",))
+        if table is not None:
+            check_output_path(table, "--table", suffixes=(".csv",))
         try:
             dists = [float(d) for d in distances.split(",") if d.strip()]
         except ValueError:
-            raise cli.UsageFailure(
+            raise UsageFailure(
                 f"--distances {distances!r}: expected numbers, comma-separated"
             ) from None
         if not dists or min(dists) <= 0:
-            raise cli.UsageFailure(f"--distances {distances!r}: give positive distances")
+            raise UsageFailure(f"--distances {distances!r}: give positive distances")
         model, evaluation = fit_intergroup(
-            out, layouts, dists, _seeds("--seeds", seeds, parse_int_list), ticks, workers,
-            None if eval_seeds is None else _seeds("--eval-seeds", eval_seeds, parse_int_list),
-            _seeds("--deadlines", deadlines, parse_int_list), eval_ticks, report, table,
+            out, layouts, dists, _seeds("--seeds", seeds), ticks, workers,
+            None if eval_seeds is None else _seeds("--eval-seeds", eval_seeds),
+            parse_int_list(deadlines, "--deadlines", 1, 10**8, max_count=100), eval_ticks, report, table,
             command="mrta fit-intergroup " + " ".join(shlex.quote(a) for a in sys.argv[2:]),
         )  # fmt: skip
-    except (ConfigError, cli.UsageFailure, ValueError) as exc:
-        cli._fail(str(exc))
     coefs = ", ".join(
         f"{f} {c:+.4f}" for f, c in zip(model.features, model.coefficients, strict=True)
     )
-    cli.out_console.print(f"wrote {out}: {coefs}", highlight=False)
+    out_console.print(f"wrote {out}: {coefs}", highlight=False)
     if report is not None:
-        cli.out_console.print(f"wrote {report}", highlight=False)
+        out_console.print(f"wrote {report}", highlight=False)
 
 
+@app.command("compare-planner")
 def compare_planner_cmd(
     seeds: Annotated[str, typer.Option(help="Episode seeds, e.g. 100-103.")] = "100-103",
     deadlines: Annotated[str, typer.Option(help="Deadlines, comma-separated.")] = "900,1200",
@@ -213,35 +204,25 @@ def compare_planner_cmd(
 ) -> None:
     """Play rollout_planner and guerrero_oliver on the same deadline episodes; print deadline
     met (mean ± 95% CI), the paired difference and the planner's compute per decision."""
-    from learning.interference import parse_int_list
     from learning.planner import compare, markdown_report
-    from mrta_env.config import ConfigError
     from mrta_env.files import atomic_write_text
 
-    cli = _helpers()
-    try:
+    with user_errors():
         try:
             offs = [int(o) for o in offsets.split(",") if o.strip()]
         except ValueError:
-            raise cli.UsageFailure(
+            raise UsageFailure(
                 f"--offsets {offsets!r}: expected integers, comma-separated"
             ) from None
         if 0 not in offs:
-            raise cli.UsageFailure(f"--offsets {offsets!r}: must contain 0 (the auction's choice)")
+            raise UsageFailure(f"--offsets {offsets!r}: must contain 0 (the auction's choice)")
+        if report is not None:
+            check_output_path(report, "--report", suffixes=(".md",))
         rows = compare(
-            _seeds("--seeds", seeds, parse_int_list), _seeds("--deadlines", deadlines, parse_int_list),
+            _seeds("--seeds", seeds), parse_int_list(deadlines, "--deadlines", 1, 10**8, max_count=100),
             horizon, tuple(offs), ticks, workers,
         )  # fmt: skip
-    except (ConfigError, cli.UsageFailure, ValueError) as exc:
-        cli._fail(str(exc))
     text = markdown_report(rows, horizon, offs)
     if report is not None:
         atomic_write_text(report, text)
     print(text)
-
-
-def register(app: typer.Typer) -> None:
-    """Add the learning commands to ``app``."""
-    app.command("tune")(tune_cmd)
-    app.command("fit-intergroup")(fit_intergroup_cmd)
-    app.command("compare-planner")(compare_planner_cmd)
