@@ -20,7 +20,9 @@ candidate starts from an identical copy; a copy continues exactly as the real wo
 as far as the env's deep copy keeps the physics engine's contact state (where it does not, a
 rollout is a close estimate, equally so for every candidate).
 
-``decision_ms`` holds the wall time of every planned decision (milliseconds).
+``decision_ms`` holds the wall time of every planned decision (milliseconds). The policy is
+registered as ``rollout_planner`` through the ``mrta.policies`` entry point (``baselines``
+may not import ``learning``).
 """
 
 from __future__ import annotations
@@ -29,7 +31,6 @@ import copy
 import time
 from typing import Any
 
-from baselines.base import register
 from baselines.coalition import Group
 from baselines.guerrero_oliver import GuerreroOliver
 from learning.episodes import on_time
@@ -41,7 +42,6 @@ __all__ = ["RolloutPlanner", "PROGRESS_WEIGHT"]
 PROGRESS_WEIGHT = 1e-3
 
 
-@register("rollout_planner")
 class RolloutPlanner(GuerreroOliver):
     """Team sizes chosen by rollouts on copies of the world (see the module docstring).
 
@@ -176,15 +176,15 @@ class RolloutPlanner(GuerreroOliver):
 
 
 def play(
-    scenario: Any, overrides: dict[str, Any], policy: str, params: dict[str, Any], seed: int
+    scenario: Any, overrides: dict[str, Any], policy: Any, params: dict[str, Any], seed: int
 ) -> dict[str, Any]:
-    """One episode of a registered policy: its metrics, and for the planner its planned
-    decisions and their wall time (ms)."""
+    """One episode of ``policy`` (a registered name, or a policy class) with ``params``: its
+    metrics, and for the planner its planned decisions and their wall time (ms)."""
     import baselines
     import mrta_env
 
     env = mrta_env.parallel_env(scenario, **overrides)
-    pol = baselines.make(policy, **params)
+    pol = baselines.make(policy, **params) if isinstance(policy, str) else policy(**params)
     env.reset(seed=int(seed))
     pol.reset(env)
     t0 = time.perf_counter()
@@ -233,7 +233,7 @@ def compare(
         if ticks is not None:
             ov["world.ticks"] = int(ticks)
         jobs = [(scenario, ov, "guerrero_oliver", auction, s) for s in seeds]
-        jobs += [(scenario, ov, "rollout_planner", planner, s) for s in seeds]
+        jobs += [(scenario, ov, RolloutPlanner, planner, s) for s in seeds]
         if workers > 1:
             ctx = multiprocessing.get_context("spawn")
             with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:

@@ -3,9 +3,9 @@ copies of the world leave the real episode exactly as its actions make it."""
 
 import numpy as np
 import pytest
+from dists import ensure_project_entry_points
 
 import baselines
-import learning.planner  # noqa: F401  (registers rollout_planner)
 import mrta_env
 from learning.planner import RolloutPlanner
 
@@ -28,9 +28,27 @@ def play(policy, seed=0):
     return actions, env.unwrapped.metrics(), env
 
 
+@pytest.fixture
+def entry_points(tmp_path, monkeypatch):
+    ensure_project_entry_points(tmp_path, monkeypatch, "mrta.policies")
+    baselines.load_plugins(refresh=True)
+    yield
+    monkeypatch.undo()
+    baselines.load_plugins(refresh=True)
+
+
+def test_registered_through_the_entry_point(entry_points):
+    planner = RolloutPlanner(**PLANNER)
+    assert isinstance(planner, RolloutPlanner) and planner.horizon == 300
+    assert "rollout_planner" in baselines.available()
+    with pytest.raises(ValueError, match="offsets"):
+        baselines.make("rollout_planner", offsets=[1, 2])
+    with pytest.raises(ValueError, match="horizon"):
+        baselines.make("rollout_planner", horizon=0)
+
+
 def test_runs_end_to_end_and_plans_every_new_group():
-    planner = baselines.make("rollout_planner", **PLANNER)
-    assert isinstance(planner, RolloutPlanner)
+    planner = RolloutPlanner(**PLANNER)
     _, metrics, _ = play(planner)
     assert metrics["tasks_finished"] > 0
     # one planned decision per group formed; each timed
@@ -39,14 +57,14 @@ def test_runs_end_to_end_and_plans_every_new_group():
 
 
 def test_deterministic_for_a_seed():
-    a1, m1, _ = play(baselines.make("rollout_planner", **PLANNER), seed=3)
-    a2, m2, _ = play(baselines.make("rollout_planner", **PLANNER), seed=3)
+    a1, m1, _ = play(RolloutPlanner(**PLANNER), seed=3)
+    a2, m2, _ = play(RolloutPlanner(**PLANNER), seed=3)
     assert a1 == a2
     assert m1 == pytest.approx(m2, nan_ok=True)
 
 
 def test_rollouts_do_not_disturb_the_real_episode():
-    planner = baselines.make("rollout_planner", **PLANNER)
+    planner = RolloutPlanner(**PLANNER)
     env = mrta_env.parallel_env("deadline", **TINY)
     env.reset(seed=1)
     planner.reset(env)
@@ -104,9 +122,9 @@ def test_candidates_follow_the_auction_ranking():
 
 def test_bad_parameters_are_refused():
     with pytest.raises(ValueError, match="offsets"):
-        baselines.make("rollout_planner", offsets=[1, 2])
+        RolloutPlanner(offsets=[1, 2])
     with pytest.raises(ValueError, match="horizon"):
-        baselines.make("rollout_planner", horizon=0)
+        RolloutPlanner(horizon=0)
 
 
 def test_compare_planner_cli_refuses_offsets_without_the_auctions_choice():
