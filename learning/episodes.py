@@ -1,19 +1,16 @@
-"""Episodes for the learning tools: one episode loop and one process pool, shared by
-:mod:`learning.tune`, :mod:`learning.intergroup` and :mod:`learning.planner`.
-
-:func:`run_episode` plays one whole episode of a scenario with a registered policy and returns
-``env.unwrapped.metrics()``; :func:`run_episodes` runs many of them in worker processes (spawn
-context: every worker imports the packages itself, so a policy registered by a ``learning``
-module is imported there through ``imports``).
+"""Episodes for the learning tools (:mod:`learning.tune`, :mod:`learning.intergroup`,
+:mod:`learning.planner`): an :class:`EpisodeJob` is plain data a worker process can receive;
+:func:`run_episode` plays it through the project's episode loop
+(:func:`baselines.rollout.run_episode`) and :func:`run_episodes` runs many on the project's
+process pool (:mod:`mrta_env.workers`). Also the 95% interval and the on-time count the
+learning reports use.
 """
 
 from __future__ import annotations
 
 import importlib
 import math
-import multiprocessing
 from collections.abc import Mapping, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -37,31 +34,23 @@ class EpisodeJob:
 
 
 def run_episode(job: EpisodeJob) -> dict[str, float]:
-    """Play ``job`` to the end and return its metrics (floats, NaN = undefined)."""
+    """Play ``job`` to the end and return its metrics (floats, NaN = undefined), through the
+    project's one episode loop (:func:`baselines.rollout.run_episode`)."""
     for mod in job.imports:
         importlib.import_module(mod)
     import baselines
-    import mrta_env
+    from baselines.rollout import run_episode as play
 
-    env = mrta_env.parallel_env(job.scenario, **dict(job.overrides))
-    try:
-        policy = baselines.make(job.policy, **dict(job.params))
-        env.reset(seed=int(job.seed))
-        policy.reset(env)
-        while env.agents:
-            env.step(policy.act(env))
-        return {k: float(v) for k, v in env.unwrapped.metrics().items()}
-    finally:
-        env.close()
+    policy = baselines.make(job.policy, **dict(job.params))
+    return play(job.scenario, policy, int(job.seed), overrides=dict(job.overrides))
 
 
 def run_episodes(jobs: Sequence[EpisodeJob], workers: int = 1) -> list[dict[str, float]]:
-    """The metrics of every job, in order; ``workers > 1`` runs them in a process pool."""
-    if workers <= 1 or len(jobs) <= 1:
-        return [run_episode(j) for j in jobs]
-    ctx = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=ctx) as pool:
-        return list(pool.map(run_episode, jobs))
+    """The metrics of every job, in order, on the project's process pool
+    (:func:`mrta_env.workers.run_all`)."""
+    from mrta_env.workers import run_all
+
+    return run_all(run_episode, [(j,) for j in jobs], workers)
 
 
 def ci95(values: Sequence[float]) -> tuple[float, float]:

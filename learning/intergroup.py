@@ -26,9 +26,7 @@ from __future__ import annotations
 
 import datetime as _dt
 import math
-import multiprocessing
 from collections.abc import Iterable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -146,10 +144,6 @@ def measure_one(
     return rows
 
 
-def _measure_job(args: tuple) -> list[dict[str, Any]]:
-    return measure_one(*args)
-
-
 def measure(
     teams: Iterable[Sequence[int]] = DEFAULT_TEAMS,
     distances: Iterable[float] = DEFAULT_DISTANCES,
@@ -175,12 +169,9 @@ def measure(
     jobs = [
         (t, float(d), int(s), int(ticks), scenario) for t in teams for d in distances for s in seeds
     ]
-    if workers > 1 and len(jobs) > 1:
-        ctx = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=ctx) as pool:
-            parts = list(pool.map(_measure_job, jobs))
-    else:
-        parts = [_measure_job(j) for j in jobs]
+    from mrta_env.workers import run_all
+
+    parts = run_all(measure_one, jobs, workers)
     return pd.DataFrame([r for p in parts for r in p], columns=list(COLUMNS))
 
 

@@ -181,29 +181,18 @@ def play(
     """One episode of ``policy`` (a registered name, or a policy class) with ``params``: its
     metrics, and for the planner its planned decisions and their wall time (ms)."""
     import baselines
-    import mrta_env
+    from baselines.rollout import run_episode
 
-    env = mrta_env.parallel_env(scenario, **overrides)
     pol = baselines.make(policy, **params) if isinstance(policy, str) else policy(**params)
-    env.reset(seed=int(seed))
-    pol.reset(env)
     t0 = time.perf_counter()
-    while env.agents:
-        env.step(pol.act(env))
-    wall = time.perf_counter() - t0
-    out: dict[str, Any] = {k: float(v) for k, v in env.unwrapped.metrics().items()}
-    out["wall_s"] = wall
+    out: dict[str, Any] = dict(run_episode(scenario, pol, int(seed), overrides=overrides))
+    out["wall_s"] = time.perf_counter() - t0  # the episode, env construction included
     ms = getattr(pol, "decision_ms", None)
     if ms is not None:
         out["decisions"] = len(ms)
         out["decision_ms_mean"] = float(sum(ms) / len(ms)) if ms else float("nan")
         out["decision_ms_max"] = float(max(ms)) if ms else float("nan")
-    env.close()
     return out
-
-
-def _play_job(args: tuple) -> dict[str, Any]:
-    return play(*args)
 
 
 def compare(
@@ -218,12 +207,10 @@ def compare(
     """The planner against ``guerrero_oliver`` (polynomial, the same auction without planning)
     on ``seeds`` per deadline: deadline met of each (mean ± 95% CI), the paired difference, and
     the planner's compute per decision."""
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
     import numpy as np
 
     from learning.episodes import ci95
+    from mrta_env.workers import run_all
 
     planner = {"horizon": horizon, "offsets": list(offsets)}
     auction = {"interference": "polynomial"}
@@ -234,12 +221,7 @@ def compare(
             ov["world.ticks"] = int(ticks)
         jobs = [(scenario, ov, "guerrero_oliver", auction, s) for s in seeds]
         jobs += [(scenario, ov, RolloutPlanner, planner, s) for s in seeds]
-        if workers > 1:
-            ctx = multiprocessing.get_context("spawn")
-            with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-                res = list(pool.map(_play_job, jobs))
-        else:
-            res = [_play_job(j) for j in jobs]
+        res = run_all(play, jobs, workers)
         n = len(seeds)
         a, p = res[:n], res[n:]
         row: dict[str, Any] = {"deadline": int(dl), "seeds": list(seeds)}
