@@ -1,0 +1,72 @@
+"""Episodes for the learning tools (:mod:`learning.tune`, :mod:`learning.intergroup`,
+:mod:`learning.planner`): an :class:`EpisodeJob` is plain data a worker process can receive;
+:func:`run_episode` plays it through the project's episode loop
+(:func:`baselines.rollout.run_episode`) and :func:`run_episodes` runs many on the project's
+process pool (:mod:`mrta_env.workers`). Also the 95% interval and the on-time count the
+learning reports use.
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+__all__ = ["EpisodeJob", "run_episode", "run_episodes", "ci95", "on_time"]
+
+
+@dataclass(frozen=True)
+class EpisodeJob:
+    """One episode: a scenario (preset, YAML path or mapping) with dotted overrides, a
+    registered policy with its parameters, and a seed."""
+
+    scenario: Any
+    overrides: Mapping[str, Any]
+    policy: str
+    params: Mapping[str, Any]
+    seed: int
+    imports: tuple[str, ...] = field(default=())
+    """Modules to import first (those that register ``policy``, e.g. ``learning.planner``)."""
+
+
+def run_episode(job: EpisodeJob) -> dict[str, float]:
+    """Play ``job`` to the end and return its metrics (floats, NaN = undefined), through the
+    project's one episode loop (:func:`baselines.rollout.run_episode`)."""
+    for mod in job.imports:
+        importlib.import_module(mod)
+    import baselines
+    from baselines.rollout import run_episode as play
+
+    policy = baselines.make(job.policy, **dict(job.params))
+    return play(job.scenario, policy, int(job.seed), overrides=dict(job.overrides))
+
+
+def run_episodes(jobs: Sequence[EpisodeJob], workers: int = 1) -> list[dict[str, float]]:
+    """The metrics of every job, in order, on the project's process pool
+    (:func:`mrta_env.workers.run_all`)."""
+    from mrta_env.workers import run_all
+
+    return run_all(run_episode, [(j,) for j in jobs], workers)
+
+
+def ci95(values: Sequence[float]) -> tuple[float, float]:
+    """Mean and 95% confidence half-width (Student t) of the finite values; NaN when undefined."""
+    from scipy import stats
+
+    a = np.asarray([float(v) for v in values], dtype=float)
+    a = a[np.isfinite(a)]
+    if a.size == 0:
+        return math.nan, math.nan
+    if a.size == 1:
+        return float(a[0]), math.nan
+    sem = float(a.std(ddof=1)) / math.sqrt(a.size)
+    return float(a.mean()), float(stats.t.ppf(0.975, a.size - 1) * sem)
+
+
+def on_time(metrics: Mapping[str, float]) -> float:
+    """Tasks finished on time: the lateness bins at or below 0 (paper 1 Fig. 5-6)."""
+    return float(metrics["lateness_le_-0.1"] + metrics["lateness_-0.1_0.0"])
