@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from mrta_env.config import ConfigError, read_yaml, validate
 from mrta_env.files import atomic_write_text
+from mrta_env.papers import PAPER1_TABLE1
 from mrta_env.schema import Real
 
 __all__ = ["CoefficientTable", "InterferenceModel", "PAPER_TABLE1", "load_model", "MODEL_FORMAT"]
@@ -95,10 +96,10 @@ class InterferenceModel(BaseModel):
 PAPER_TABLE1 = InterferenceModel(
     description="paper 1, Table 1 (measured in the authors' simulator, not in this world)",
     polynomial=CoefficientTable(
-        distances=[138, 184, 247, 282, 329, 359, 399],
-        alpha=[0.3589, 0.3476, 0.2432, 0.2006, 0.1619, 0.1494, 0.1071],
-        beta=[7.5029, 2.964, 1.3347, 1.062, 0.4737, 0.37337, 0.405],
-        gamma=[-12.3571, -4.2857, -2.0107, -1.6321, -0.6071, -0.5071, -0.5],
+        distances=list(PAPER1_TABLE1),
+        alpha=[a for a, _, _ in PAPER1_TABLE1.values()],
+        beta=[b for _, b, _ in PAPER1_TABLE1.values()],
+        gamma=[g for _, _, g in PAPER1_TABLE1.values()],
     ),
     source={"paper": "Guerrero & Oliver, Physical interference impact in MRTA auction methods"},
 )

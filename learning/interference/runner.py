@@ -8,12 +8,14 @@ from typing import Any
 
 import pandas as pd
 
+from baselines.rollout import run_episode
+from mrta_env.actions import serve
 from mrta_env.geometry import driven_distance
-from mrta_env.papers import work_capacity
+from mrta_env.papers import PAPER1_DISTANCES, work_capacity
 from mrta_env.workers import run_all
 
 DEFAULT_NS: tuple[int, ...] = tuple(range(1, 9))
-DEFAULT_DISTANCES: tuple[float, ...] = (138, 184, 247, 282, 329, 359, 399)
+DEFAULT_DISTANCES: tuple[float, ...] = PAPER1_DISTANCES
 DEFAULT_SEEDS: tuple[int, ...] = (0, 1, 2)
 DEFAULT_TICKS = 40000
 DEFAULT_OUT = "configs/models/interference_default.yaml"
@@ -37,6 +39,16 @@ COLUMNS = [
 
 
 # --------------------------------------------------------------------------- measurement
+
+
+class ServeTheObject:
+    """The §5.1 coalition: every robot serves task slot 0, the one object, at every decision."""
+
+    def reset(self, env: Any) -> None:
+        pass
+
+    def act(self, env: Any) -> dict[str, int]:
+        return dict.fromkeys(env.agents, serve(0))
 
 
 def run_one(
@@ -74,11 +86,7 @@ def run_one(
             w = cfg.world
             return driven_distance(float(distance), w.depot.radius, cfg.tasks.size, radius, w.reach)
 
-        env.reset(seed=int(seed))
-        serve = {a: 1 for a in env.agents}  # action 1 = serve task slot 0, the one object
-        while env.agents:
-            env.step(serve)
-        m = env.unwrapped.metrics()
+        m = run_episode(env, ServeTheObject(), int(seed))
         predicted = sum(
             g.count * work_capacity(g.load_capacity, g.speed, driven(g.radius)) for g in cfg.robots
         )
