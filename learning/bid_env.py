@@ -64,6 +64,7 @@ from pettingzoo import ParallelEnv
 
 import baselines
 from baselines.guerrero_oliver import GuerreroOliver
+from learning.wrapped_env import BaseEnvViews
 from mrta_env.env import AgentKeyError, MRTAParallelEnv
 from mrta_env.snapshot import Snapshot
 
@@ -110,7 +111,7 @@ def bid_observations(base_obs: np.ndarray, auction: GuerreroOliver, snap: Snapsh
     return np.concatenate([np.asarray(base_obs, np.float32), extra], axis=1)
 
 
-class BidEnv(ParallelEnv):
+class BidEnv(BaseEnvViews, ParallelEnv):
     """PettingZoo ParallelEnv of bids over the task-choice env; see the module docstring."""
 
     metadata = {
@@ -224,23 +225,6 @@ class BidEnv(ParallelEnv):
         out = self._observations(obs)
         self.agents = list(self.base.agents)
         return out, rewards, terms, truncs, infos
-
-    def state(self) -> np.ndarray:
-        return self.base.state()
-
-    def render(self):
-        return self.base.render()
-
-    def close(self) -> None:
-        self.base.close()
-
-    def snapshot(self) -> Snapshot:
-        """The base env's snapshot (see :meth:`mrta_env.env.MRTAParallelEnv.snapshot`)."""
-        return self.base.snapshot()
-
-    def metrics(self) -> dict[str, float]:
-        """The base env's episode metrics."""
-        return self.base.metrics()
 
 
 def bid_env(

@@ -161,18 +161,17 @@ def calibrate_world(
         for start in STARTS:
             study.enqueue_trial(start)
 
+    def world(overrides: dict[str, float]) -> pd.DataFrame:
+        # §5.1 on the fit's own runner, N = 1..8 at every distance, with the candidate world
+        return measure(
+            ns=range(1, 9), distances=distances, seeds=seeds, ticks=ticks, workers=workers,
+            progress=False, overrides=overrides,
+        )  # fmt: skip
+
     def run(trial: optuna.Trial) -> float:
-        overrides = {k: trial.suggest_float(k, lo, hi) for k, (lo, hi) in SEARCH_SPACE.items()}
-        df = measure(
-            ns=range(1, 9),
-            distances=distances,
-            seeds=seeds,
-            ticks=ticks,
-            workers=workers,
-            progress=False,
-            overrides=overrides,
+        return objective(
+            world({k: trial.suggest_float(k, lo, hi) for k, (lo, hi) in SEARCH_SPACE.items()})
         )
-        return objective(df)
 
     done = sum(t.state == optuna.trial.TrialState.COMPLETE for t in study.trials)
     remaining = max(trials - done, 0)
@@ -186,15 +185,7 @@ def calibrate_world(
         )
     best = study.best_trial
     params = {k: float(v) for k, v in best.params.items()}
-    df = measure(
-        ns=range(1, 9),
-        distances=distances,
-        seeds=seeds,
-        ticks=ticks,
-        workers=workers,
-        progress=False,
-        overrides=params,
-    )
+    df = world(params)
     value = objective(df)
     if not math.isclose(value, best.value, rel_tol=1e-9):
         raise RuntimeError(f"the best trial does not reproduce: {value} != {best.value}")

@@ -24,6 +24,7 @@ import gymnasium
 import numpy as np
 from pettingzoo import ParallelEnv
 
+from learning.wrapped_env import BaseEnvViews
 from mrta_env.actions import KEEP
 from mrta_env.env import MRTAParallelEnv
 from mrta_env.snapshot import Snapshot
@@ -52,7 +53,7 @@ def flat_observations(obs: dict[str, Any]) -> dict[str, np.ndarray]:
     return out
 
 
-class TaskChoiceEnv(ParallelEnv):
+class TaskChoiceEnv(BaseEnvViews, ParallelEnv):
     """The base env with flat observations and decision masks; see the module docstring."""
 
     metadata = dict(MRTAParallelEnv.metadata, name="mrta_task_choice_v0")
@@ -116,21 +117,6 @@ class TaskChoiceEnv(ParallelEnv):
             self._update_masks(obs)
         self.agents = list(self.base.agents)
         return obs, rewards, terms, truncs, infos
-
-    def state(self) -> np.ndarray:
-        return self.base.state()
-
-    def render(self):
-        return self.base.render()
-
-    def close(self) -> None:
-        self.base.close()
-
-    def snapshot(self) -> Snapshot:
-        return self.base.snapshot()
-
-    def metrics(self) -> dict[str, float]:
-        return self.base.metrics()
 
 
 def task_env(scenario: Any = "deadline", render_mode: str | None = None,
