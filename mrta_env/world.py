@@ -36,6 +36,11 @@ __all__ = ["World"]
 _WANDER_POOL = 1024
 #: at most this many cells in the robots' neighbour grid
 _MAX_GRID_CELLS = 1 << 20
+# the columns and statuses World.assign reads, as plain ints
+_TASK, _STATUS = int(RobotInt.TASK), int(RobotInt.STATUS)
+_LOAD, _LOAD_SLOT = int(RobotInt.LOAD), int(RobotInt.LOAD_SLOT)
+_IDLE, _TO_TASK = int(Status.IDLE), int(Status.TO_TASK)
+_LOADING, _TO_DEPOT = int(Status.LOADING), int(Status.TO_DEPOT)
 
 
 class _BatchIO:
@@ -427,21 +432,23 @@ class World:
     def assign(self, robot: int, slot: int) -> None:
         """Make ``robot`` serve task ``slot`` (``-1``: release it; a carried load is still
         delivered first, so no weight is ever dropped)."""
+        # plain ints: an IntEnum member costs a class-attribute lookup per use, and this runs
+        # for every decision
         ri = self.RI[robot]
-        if ri[RobotInt.TASK] == slot:
+        if ri[_TASK] == slot:
             return  # already serving it: nothing to restart
-        st = ri[RobotInt.STATUS]
-        ri[RobotInt.TASK] = slot
+        st = ri[_STATUS]
+        ri[_TASK] = slot
         if slot < 0:
-            if st == Status.TO_TASK or (st == Status.LOADING and ri[RobotInt.LOAD] == 0):
-                ri[RobotInt.STATUS] = Status.IDLE
-            elif st == Status.LOADING:
-                ri[RobotInt.STATUS] = Status.TO_DEPOT
+            if st == _TO_TASK or (st == _LOADING and ri[_LOAD] == 0):
+                ri[_STATUS] = _IDLE
+            elif st == _LOADING:
+                ri[_STATUS] = _TO_DEPOT
         else:
-            if st == Status.IDLE:
-                ri[RobotInt.STATUS] = Status.TO_TASK
-            elif st == Status.LOADING and ri[RobotInt.LOAD_SLOT] != slot:
-                ri[RobotInt.STATUS] = Status.TO_DEPOT if ri[RobotInt.LOAD] > 0 else Status.TO_TASK
+            if st == _IDLE:
+                ri[_STATUS] = _TO_TASK
+            elif st == _LOADING and ri[_LOAD_SLOT] != slot:
+                ri[_STATUS] = _TO_DEPOT if ri[_LOAD] > 0 else _TO_TASK
 
     def can_serve(self) -> np.ndarray:
         """``(n, K)`` bool: slot k is active, known to robot i and has work left."""
