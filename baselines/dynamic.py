@@ -24,90 +24,9 @@ Allocation rules (paper 3 §2), applied by each component to its own robots:
 With perfect communication (``comm_range: null``) there is one component with a complete graph
 and the three rules are their centralised versions, re-run every iteration.
 
-Information state (paper 3 §3)
-------------------------------
-"The information exchanged by communicating robots is the task they are assigned to, the
-distance they have travelled, information about the task costs of other mobile robots they have
-encountered, and the period of last update." Each robot ``i`` keeps one record per robot ``r``
-(itself included), in arrays of :class:`DynamicAllocation`:
-
-=================================  =========================================================
-``stamp[i, r]``                    tick of the newest information ``i`` has about ``r``
-                                   (-1: never met, directly or through others)
-``belief_task[i, r]``              task slot ``r`` was assigned to then (-1: none)
-``belief_uid[i, r]``               uid of that task (a slot's uid changes when it respawns)
-``belief_pos[i, r, :]``            ``r``'s position then; its task costs then are its
-                                   distances from there to the task slots then
-                                   (``belief(i, r)["costs"]``)
-``belief_distance[i, r]``          distance ``r`` had travelled then (odometry)
-``belief_eta[i, r]``               tick by which ``r`` should reach ``belief_task``, from its
-                                   cost and speed then (``ceil(cost / speed) + 2`` ticks)
-``belief_done[i, r]``              ``r`` had reached its task (it leaves the allocation)
-=================================  =========================================================
-
-The task costs are kept as the position they were measured from, and the policy keeps the
-history of every slot's position (a slot moves only when its task respawns), so each cost
-vector is recomputed exactly when asked for: memory is ``O(n^2 + n K)`` (about 60 MB at
-n = K = 1000) instead of the ``n x n x K`` cost table (8 GB at n = K = 1000).
-
-Every iteration each robot first refreshes its own record (``stamp = now``); then, inside every
-connected component, the records are merged multi-hop: for every robot ``r`` the record with the
-newest ``stamp`` among the component's members wins and all members adopt it (the "most
-up-to-date information is used to solve conflicts", §3). Robots of the component therefore hold
-identical, fresh records of each other, and records of absent robots as last heard of -- from
-whichever member heard most recently. After the allocation, every member records the new
-assignments of the component's robots.
-
-What a component may use
-------------------------
-A component's allocation reads only its members' positions, their merged records and the task
-list (paper 3 §3: "robots have access to the information about the locations of tasks"; here
-the snapshot's task slots, their ``active`` flag -- visited tasks are removed -- and the
-``known`` matrix, which the env pools inside components). It never reads the position or the
-assignment of a robot outside the component.
-
-Stale claims of absent robots
------------------------------
-An absent robot ``r`` whose newest record says it holds task ``j`` is a *claim* on ``j``. The
-claim is **valid** while ``j`` is still the same, unvisited task (same uid, active), ``r`` is not
-known to be done, and its expected arrival tick ``belief_eta`` has not passed. Valid claims
-**reserve** their tasks: the component allocates its robots to unreserved tasks first, and only
-when those are fewer than its robots does it use reserved ones (``bertsekas``: reserved tasks
-carry a cost penalty larger than any total distance, so the auction takes as few of them as
-possible and then minimises distance; ``lexicographic``/``fcfs``: reserved tasks come after the
-unreserved ones, in label order / by distance). A claim that outlives its arrival time without
-the task being visited is evidently stale (the robot changed its mind elsewhere) and is ignored;
-so is a claim on a task that has been visited (its robot is done or reallocating, the record
-does not say which). Claims of robots never met are unknowable. This keeps what the component
-learnt when it last met ``r`` (they were allocated jointly then) without letting an outdated
-claim block a task forever, and it guarantees that a component never leaves one of its robots
-idle while some task is left, so every episode ends.
-
-Done robots
------------
-One-on-one (paper 3 §1): a robot that reaches its task is done and takes no further task (on a
-``visit`` task that does not respawn). It still relays information. The policy recognises the
-finisher of a visited task as the robot that was sent to it and is within the world's ``reach``
-of it (the lowest such index, as the env's kernel). With ``respawn: true`` robots are never done.
-
-Parameters of ``bertsekas``
----------------------------
-``eps``: ε of the auctions, in distance units. None = the solvers' documented defaults:
-:func:`~baselines.assignment.auction` is exact for integer costs and uses
-``1e-9 * max|cost| / n`` for float costs (robot-task distances are floats);
-:func:`~baselines.assignment.distributed_auction` uses ``1e-6 * max|cost| / n`` and has no
-ε-scaling, so its rounds grow like ``max|cost| / ε``: a larger ``eps`` (e.g. 0.01) is much faster
-and stays within ``n * eps`` of the optimum. ``distributed`` (default True): components whose
-comm graph is not complete run the distributed auction over that graph; False (or a complete
-graph) runs the centralised auction inside each component. Rectangular problems are made
-square for the distributed auction with paper 3 §1's dummy nodes: dummy robots of zero cost
-(each hosted by a real robot and linked to it only) when a component has fewer robots than
-tasks, dummy tasks ("no task", one cost 1 du above the dearest real pair, so that the robots do
-not fight a price war over identical zero-cost dummies) when it has more; the tasks are first
-pruned to the union of every robot's ``m`` cheapest tasks (``m`` robots), which always contains
-an optimal assignment. Done robots relay messages, so robots joined through a chain of done
-robots count as neighbours. The auction starts from zero prices every iteration (Zavlanos et
-al. 2008). ``rounds`` / ``last_rounds`` count the synchronous rounds used.
+The information state each robot keeps, what a component may read, how stale claims of absent
+robots are handled, when a robot is done, and the ``bertsekas`` parameters (ε, the distributed
+auction, dummy nodes) are described in docs/dynamic_allocation.md.
 """
 
 from __future__ import annotations
