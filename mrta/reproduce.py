@@ -247,22 +247,14 @@ def _measurements(df, n_col: str, d_col: str):
     import pandas as pd
 
     from learning.interference import COLUMNS
+    from learning.interference.runner import predicted_capacity
     from mrta_env.config import load_scenario
-    from mrta_env.geometry import driven_distance
-    from mrta_env.papers import work_capacity
 
-    cfg = load_scenario("interference")
-    g, w = cfg.robots[0], cfg.world
+    cfg = load_scenario("interference", {"robots.0.count": 1})
     ticks = df["ticks"].astype(float)
     n = df[n_col].astype(int)
     d = df[d_col].astype(float)
-    wc = d.map(
-        lambda x: work_capacity(
-            g.load_capacity,
-            g.speed,
-            driven_distance(x, w.depot.radius, cfg.tasks.size, g.radius, w.reach),
-        )
-    )
+    wc = d.map(lambda x: predicted_capacity(cfg, x))  # one robot, eq. 2
     frame = pd.DataFrame(
         {
             "n": n,

@@ -41,6 +41,21 @@ COLUMNS = [
 # --------------------------------------------------------------------------- measurement
 
 
+def predicted_capacity(cfg: Any, distance: float) -> float:
+    """Σ workCapacity_i of the scenario's team for an object ``distance`` from the depot: paper 1,
+    eq. 2, each robot charged on the distance it drives between loading and unloading."""
+    w = cfg.world
+    return sum(
+        g.count
+        * work_capacity(
+            g.load_capacity,
+            g.speed,
+            driven_distance(distance, w.depot.radius, cfg.tasks.size, g.radius, w.reach),
+        )
+        for g in cfg.robots
+    )
+
+
 class ServeTheObject:
     """The §5.1 coalition: every robot serves task slot 0, the one object, at every decision."""
 
@@ -82,14 +97,8 @@ def run_one(
                 f"got {cfg.tasks.count}"
             )
 
-        def driven(radius: float) -> float:
-            w = cfg.world
-            return driven_distance(float(distance), w.depot.radius, cfg.tasks.size, radius, w.reach)
-
         m = run_episode(env, ServeTheObject(), int(seed))
-        predicted = sum(
-            g.count * work_capacity(g.load_capacity, g.speed, driven(g.radius)) for g in cfg.robots
-        )
+        predicted = predicted_capacity(cfg, float(distance))
     finally:
         env.close()
     delivered = float(m["weight_delivered"])
