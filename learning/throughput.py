@@ -53,6 +53,7 @@ def measure(
     raw_steps: int = 1000,
     overrides: dict[str, Any] | None = None,
     envs: int = 1,
+    hyperparams: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """PPO (MaskablePPO in task mode) training env steps/s against the raw env's; see the
     module docstring."""
@@ -60,7 +61,7 @@ def measure(
     algo = "maskable_ppo" if mode == "task" else "ppo"
     with tempfile.TemporaryDirectory() as tmp:
         res = train(scenario, mode=mode, algo=algo, timesteps=timesteps, out=tmp, envs=envs,
-                    overrides=overrides, progress=False)  # fmt: skip
+                    overrides=overrides, hyperparams=hyperparams, progress=False)  # fmt: skip
     after = raw_steps_per_s(scenario, mode, raw_steps, overrides)
     raw = (before + after) / 2
     return {

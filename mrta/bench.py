@@ -11,6 +11,10 @@ Three figures, described in ``docs/benchmarks.md``:
    interleaved rounds.
 3. **Wall time of paper 1's §6 workload**: 24 episodes (deadline 900 / 1200 / 1500 x 2
    policies x 4 seeds) of 35000 ticks through the env API in event mode, on 2 worker processes.
+4. **Bertsekas' auction** against scipy's ``linear_sum_assignment`` on a 1000 x 1000 matrix.
+5. **PPO training env steps/s** (``learning.throughput``) in task mode (MaskablePPO) and bid
+   mode (PPO) on the ``deadline`` preset, against the same env stepped with random actions in
+   the same run; skipped when the ``train`` extra (torch, stable-baselines3) is missing.
 
 >>> from mrta.bench import run_benchmarks, format_report
 >>> print(format_report(run_benchmarks(quick=True)))  # doctest: +SKIP
@@ -42,6 +46,7 @@ __all__ = [
     "WORLD_TARGETS",
     "API_TARGET",
     "WORKLOAD_TARGET_S",
+    "TRAINING_TARGET",
     "MPE_MODULES",
     "overall",
 ]
@@ -60,6 +65,11 @@ WORKLOAD_DEADLINES: tuple[int, ...] = (900, 1200, 1500)
 WORKLOAD_POLICIES: tuple[str, ...] = ("none", "polynomial")
 AUCTION_N = 1000
 AUCTION_TARGET = 20.0
+#: PPO training env steps/s over the raw env's, item 5
+TRAINING_TARGET = 0.5
+#: agent steps trained per mode in item 5 (10 rollouts of 256 steps x 10 robots), and quick
+TRAINING_TIMESTEPS = 25_600
+TRAINING_TIMESTEPS_QUICK = 2_560
 WORKLOAD_SEEDS: tuple[int, ...] = (0, 1, 2, 3)
 WORKLOAD_TICKS = 35000
 WORKLOAD_WORKERS = 2
@@ -517,6 +527,36 @@ def bench_assignment(quick: bool = False, progress: bool = True) -> dict[str, An
     }
 
 
+def bench_training(quick: bool = False, progress: bool = True) -> dict[str, Any]:
+    """PPO training env steps/s against the raw env's (:func:`learning.throughput.measure`),
+    task mode with MaskablePPO and bid mode with PPO, on the ``deadline`` preset; the target
+    holds for both modes. Skipped (``meets_target`` None) without the ``train`` extra."""
+    try:
+        from learning.throughput import measure
+    except ImportError as exc:  # torch / stable-baselines3 / sb3-contrib not installed
+        return {"runs": [], "target": TRAINING_TARGET, "meets_target": None,
+                "note": f"the train extra is not installed ({exc.name})"}  # fmt: skip
+    timesteps = TRAINING_TIMESTEPS_QUICK if quick else TRAINING_TIMESTEPS
+    raw_steps = 200 if quick else 1000
+    runs = []
+    for mode in _progress(("task", "bid"), progress, "training", 2):
+        r = measure("deadline", mode, timesteps=timesteps, raw_steps=raw_steps,
+                    hyperparams={"n_steps": 256})  # fmt: skip
+        runs.append(
+            {**r, "timesteps": timesteps, "meets_target": bool(r["ratio"] >= TRAINING_TARGET)}
+        )
+    out: dict[str, Any] = {
+        "runs": runs,
+        "target": TRAINING_TARGET,
+        "meets_target": None if quick else all(r["meets_target"] for r in runs),
+    }
+    if quick:
+        out["note"] = (
+            f"quick run: {timesteps} agent steps, the target is stated for {TRAINING_TIMESTEPS}"
+        )
+    return out
+
+
 def run_benchmarks(quick: bool = False, progress: bool = True) -> dict[str, Any]:
     """Run the three benchmarks on this machine and return their figures.
 
@@ -542,6 +582,7 @@ def run_benchmarks(quick: bool = False, progress: bool = True) -> dict[str, Any]
         ("api", bench_api),
         ("workload", bench_workload),
         ("assignment", bench_assignment),
+        ("training", bench_training),
     ]
     results: dict[str, Any] = {"quick": quick, "started": started, "machine": machine}
     for name, fn in steps:
@@ -573,6 +614,7 @@ ITEM_NAMES = {
     "api": "PettingZoo API vs MPE2",
     "workload": "paper-1 §6 workload",
     "assignment": "Bertsekas auction vs scipy",
+    "training": "PPO training vs raw env",
 }
 
 
@@ -637,11 +679,21 @@ def format_report(results: dict[str, Any]) -> str:
             f"(same optimum: {'yes' if asg['same_cost'] else 'no'}) | ≤ {asg['target']:g} x | "
             f"{_yes(asg['meets_target'])} |"
         )
+    tr = results.get("training")
+    for r in (tr or {}).get("runs", []):
+        rows.append(
+            f"| PPO training env steps/s, {r['mode']} mode ({r['algo']}), `deadline`, "
+            f"{r['timesteps']:,} agent steps | {_fmt(r['ppo_env_steps_per_s'])} | raw env "
+            f"{_fmt(r['raw_env_steps_per_s'])} | {r['ratio']:.2f} | ≥ {tr['target']:g} | "
+            f"{_yes(r['meets_target'] if not results.get('quick') else None)} |"
+        )
     out = ["## mrta bench" + (" (quick)" if results.get("quick") else ""), "", *rows, ""]
     if api and api.get("note"):
         out += [f"Note: {api['note']}.", ""]
     if wl and wl.get("note"):
         out += [f"Note: {wl['note']}.", ""]
+    if tr and tr.get("note"):
+        out += [f"Note: {tr['note']}.", ""]
     m = results.get("machine")
     if m:
         load = m.get("load_average")

@@ -91,3 +91,21 @@ def test_mpe2_reference_is_found_under_either_name():
     api = bench._measure_api(steps=20, rounds=1, warmup=2)
     assert api["mpe_module"] == module.__name__.split(".")[-1]
     assert isinstance(api["meets_target"], bool)
+
+
+def test_training_item_reports_both_modes_against_the_raw_env():
+    pytest.importorskip("sb3_contrib")
+    tr = bench.bench_training(quick=True, progress=False)
+    assert [r["mode"] for r in tr["runs"]] == ["task", "bid"]
+    for r in tr["runs"]:
+        assert _positive_finite(r["raw_env_steps_per_s"]) and _positive_finite(
+            r["ppo_env_steps_per_s"]
+        )
+        assert r["ratio"] == pytest.approx(
+            r["ppo_env_steps_per_s"] / r["raw_env_steps_per_s"], rel=0.01
+        )
+        assert r["timesteps"] == bench.TRAINING_TIMESTEPS_QUICK
+    # a quick run is never judged against the target
+    assert tr["meets_target"] is None and "quick run" in tr["note"]
+    report = bench.format_report({"quick": True, "training": tr})
+    assert report.count("PPO training env steps/s") == 2
