@@ -61,7 +61,7 @@ import threading
 import time
 import warnings
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -325,8 +325,37 @@ def _spaces() -> dict[str, Callable[..., SearchSpace]]:
 SPACES: tuple[str, ...] = tuple(_spaces())
 
 
-def space(policy: str, name: str | None = None, bins: int = 3) -> SearchSpace:
-    """The :class:`SearchSpace` ``policy:name`` (``name`` None: the policy's first space)."""
+def space(
+    policy: str, name: str | None = None, bins: int = 3, fixed: Mapping[str, Any] | None = None
+) -> SearchSpace:
+    """The :class:`SearchSpace` ``policy:name`` (``name`` None: the policy's first space);
+    ``fixed`` are policy parameters held at the given values in every trial and in the
+    default the result is compared with (e.g. ``{"deadline_mode": "remaining"}``)."""
+    sp = _space(policy, name, bins)
+    fixed = dict(fixed or {})
+    if not fixed:
+        return sp
+    import baselines
+
+    known = baselines.available()[sp.policy]
+    searched = {p.name for p in sp.params}
+    for k in fixed:
+        if k not in known:
+            raise TuneError(
+                f"fixed parameter {k!r} is not a parameter of {sp.policy}; "
+                f"allowed: {', '.join(sorted(known))}"
+            )
+        if k in searched or (sp.writes_model and k in ("model", "interference")):
+            raise TuneError(f"fixed parameter {k!r} is what space {sp.key} searches")
+    build = sp.build
+    return replace(
+        sp,
+        build=lambda v, folder: {**build(v, folder), **fixed},
+        default_params={**sp.default_params, **fixed},
+    )
+
+
+def _space(policy: str, name: str | None, bins: int) -> SearchSpace:
     table = _spaces()
     if name is None:
         name = next((k.split(":")[1] for k in table if k.split(":")[0] == policy), "")
@@ -454,11 +483,14 @@ class _Settings:
     trials: int
     pruner: str
     sampler_seed: int
+    fixed: tuple[tuple[str, Any], ...] = ()
 
     def attrs(self) -> dict[str, Any]:
         """What must match when a study is loaded again."""
+        fixed = {"fixed": {k: v for k, v in self.fixed}} if self.fixed else {}
         return {
             "space": f"{self.policy}:{self.space}",
+            **fixed,
             "bins": self.bins if self.space == "bins" else None,
             "scenario": self.scenario if isinstance(self.scenario, str) else repr(self.scenario),
             "overrides": {k: v for k, v in self.overrides},
@@ -542,7 +574,7 @@ def _optimize(st: _Settings, worker: int, bar: Any = None) -> None:
     from optuna.study import MaxTrialsCallback
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    sp = space(st.policy, st.space, st.bins)
+    sp = space(st.policy, st.space, st.bins, dict(st.fixed))
     study = _load_study(st, worker)
     remaining = st.trials - _finished(study)
     if remaining <= 0:
@@ -625,6 +657,7 @@ def tune(
     objective: Objective | None = None,
     progress: bool = True,
     command: str | None = None,
+    fixed: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Tune ``policy`` (see the module docstring) and return the result written to
     ``out/tuned.yaml``.
@@ -647,6 +680,8 @@ def tune(
     :param objective: the objective (default :func:`default_objective` of the scenario).
     :param progress: show a progress bar (finished trials of the study, best value).
     :param command: the command line recorded in the result.
+    :param fixed: policy parameters held fixed (not searched), in the trials and in the
+        default compared with, e.g. ``{"deadline_mode": "remaining"}``.
     """
     import optuna
     from tqdm import tqdm
@@ -659,7 +694,14 @@ def tune(
     if workers < 1:
         raise TuneError(f"workers={workers}: must be >= 1")
     _pruner(pruner)
-    sp = space(policy, space_name, bins)
+    sp = space(policy, space_name, bins, fixed)
+    if fixed:
+        import baselines
+
+        try:  # a bad value is refused before any episode runs
+            baselines.make(sp.policy, **dict(sp.default_params))
+        except (TypeError, ValueError) as exc:
+            raise TuneError(f"fixed parameters {dict(fixed)}: {exc}") from None
     overrides = dict(overrides or {})
     cfg = load_scenario(scenario, overrides)  # a bad scenario or override is refused here
     objective = objective or default_objective(scenario, overrides)
@@ -678,6 +720,7 @@ def tune(
         trials=int(trials),
         pruner=pruner,
         sampler_seed=int(sampler_seed),
+        fixed=tuple(sorted(dict(fixed or {}).items())),
     )
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     st_study = _prepare(st, sp)

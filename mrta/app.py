@@ -100,14 +100,22 @@ SEED_RANGE = in_range(0, SEED_MAX, SEED_RANGE_TEXT)
 def parse_sets(sets: list[str]) -> dict[str, Any]:
     """``--set KEY=VALUE`` items (YAML values, read with the bounded reader of
     :mod:`mrta_env.yaml_input`) as a mapping of dotted overrides."""
+    return parse_params(sets, "--set", "e.g. --set tasks.deadline=900")
+
+
+def parse_params(items: list[str], option: str, example: str = "") -> dict[str, Any]:
+    """Repeatable ``option KEY=VALUE`` items as a mapping, each value read as YAML with the
+    bounded reader of :mod:`mrta_env.yaml_input`; else :class:`UsageFailure` naming the item."""
     from mrta_env.yaml_input import parse_yaml_value
 
     out: dict[str, Any] = {}
-    for item in sets:
+    for item in items:
         key, eq, value = item.partition("=")
         if not eq or not key.strip():
-            raise UsageFailure(f"--set {item!r}: expected KEY=VALUE, e.g. --set tasks.deadline=900")
-        out[key.strip()] = parse_yaml_value(value, key.strip(), "--set value")
+            raise UsageFailure(
+                f"{option} {item!r}: expected KEY=VALUE" + (f", {example}" if example else "")
+            )
+        out[key.strip()] = parse_yaml_value(value, key.strip(), f"{option} value")
     return out
 
 

@@ -107,6 +107,36 @@ def test_other_baselines_have_spaces_and_bad_names_are_refused():
         space("guerrero_oliver", "cubic")
 
 
+def test_fixed_parameters_are_held_in_every_trial_and_in_the_default(tmp_path):
+    sp = space("guerrero_oliver", "bins", 3, {"deadline_mode": "remaining"})
+    built = sp.build(sp.initial(), tmp_path)
+    assert built["deadline_mode"] == "remaining" and built["interference"] == "polynomial"
+    assert dict(sp.default_params) == {"interference": "polynomial", "deadline_mode": "remaining"}
+    baselines.make("guerrero_oliver", **built)
+    with pytest.raises(TuneError, match="'speed' is not a parameter of guerrero_oliver; allowed:"):
+        space("guerrero_oliver", fixed={"speed": 2})
+    with pytest.raises(
+        TuneError, match="'threshold' is what space response_threshold:main searches"
+    ):
+        space("response_threshold", fixed={"threshold": 2.0})
+    with pytest.raises(TuneError, match="deadline_mode"):
+        tune("guerrero_oliver", scenario="deadline", overrides=TINY, train_seeds=[0],
+             heldout_seeds=[1], trials=1, out=tmp_path / "t", progress=False,
+             fixed={"deadline_mode": "sometimes"})  # fmt: skip
+    assert not (tmp_path / "t").exists()
+    res = CliRunner().invoke(
+        app, ["tune", "--param", "deadline_mode", "--out", str(tmp_path / "u")]
+    )
+    assert res.exit_code == 2 and "--param 'deadline_mode': expected KEY=VALUE" in res.output
+    # the result records them: the tuned spec and the default compared with both carry them
+    result = tune(
+        "response_threshold", None, "deadline", TINY, train_seeds=[0], heldout_seeds=[5],
+        trials=1, out=tmp_path / "rt", pruner="none", progress=False, fixed={"quit_prob": 0.01},
+    )  # fmt: skip
+    assert "quit_prob=0.01" in result["spec"]
+    assert result["default_spec"] == "response_threshold:quit_prob=0.01"
+
+
 def test_response_threshold_is_tuned_the_same_way(tmp_path):
     result = tune(
         "response_threshold", None, "deadline", TINY, train_seeds=[0], heldout_seeds=[5],

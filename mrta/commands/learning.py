@@ -10,7 +10,15 @@ from typing import Annotated
 
 import typer
 
-from mrta.app import UsageFailure, app, out_console, parse_int_list, parse_sets, user_errors
+from mrta.app import (
+    UsageFailure,
+    app,
+    out_console,
+    parse_int_list,
+    parse_params,
+    parse_sets,
+    user_errors,
+)
 from mrta_env.files import check_output_path
 
 __all__ = ["tune_cmd", "fit_intergroup_cmd", "compare_planner_cmd"]
@@ -68,6 +76,14 @@ def tune_cmd(
     ] = None,
     minimize: Annotated[bool, typer.Option(help="Minimise --objective instead.")] = False,
     progress: Annotated[bool, typer.Option(help="Show a progress bar.")] = True,
+    param: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--param",
+            help="Policy parameter held fixed KEY=VALUE (not searched), e.g. "
+            "deadline_mode=remaining; repeatable.",
+        ),
+    ] = None,
 ) -> None:
     """Tune a baseline's parameters with Optuna on training seeds; evaluate the best on
     held-out seeds; write OUT/tuned.yaml (and OUT/model.yaml for guerrero_oliver)."""
@@ -75,6 +91,7 @@ def tune_cmd(
 
     with user_errors():
         overrides = parse_sets(set_ or [])
+        fixed = parse_params(param or [], "--param", "e.g. --param deadline_mode=remaining")
         train = _seeds("--train-seeds", train_seeds)
         held = _seeds("--heldout-seeds", heldout_seeds)
         if trials < 1:
@@ -88,7 +105,7 @@ def tune_cmd(
         result = tune(
             policy, space, scenario, overrides, train, held, trials, storage, study, out_dir,
             workers, pruner, bins, sampler_seed, obj, progress,
-            command="mrta tune " + " ".join(shlex.quote(a) for a in sys.argv[2:]),
+            command="mrta tune " + " ".join(shlex.quote(a) for a in sys.argv[2:]), fixed=fixed,
         )  # fmt: skip
     h = result["heldout"]
     out_console.print(

@@ -5,27 +5,13 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated
 
 import typer
-import yaml
 
-from mrta.app import UsageFailure, app, fail, out_console, parse_sets
+from mrta.app import UsageFailure, app, fail, out_console, parse_params, parse_sets
 
 __all__ = ["train"]
-
-
-def _parse_params(items: list[str], option: str) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for item in items:
-        key, eq, value = item.partition("=")
-        if not eq or not key.strip():
-            raise UsageFailure(f"{option} {item!r}: expected KEY=VALUE")
-        try:
-            out[key.strip()] = yaml.safe_load(value)
-        except yaml.YAMLError:
-            raise UsageFailure(f"{option} {item!r}: the value is not valid YAML") from None
-    return out
 
 
 @app.command()
@@ -85,8 +71,8 @@ def train(
         result = run_train(
             scenario, mode=mode, algo=algo, timesteps=timesteps, seed=seed, out=out_dir,
             envs=envs, overrides=parse_sets(set_ or []), resume=resume,
-            auction=_parse_params(auction or [], "--auction"),
-            hyperparams=_parse_params(hp or [], "--hp"), checkpoint_every=checkpoint_every,
+            auction=parse_params(auction or [], "--auction"),
+            hyperparams=parse_params(hp or [], "--hp"), checkpoint_every=checkpoint_every,
             progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
         )  # fmt: skip
     except (ConfigError, UsageFailure, ValueError, TypeError) as exc:
