@@ -9,7 +9,8 @@ One network acts for every robot (each robot is one slot of the vector env, see
 ``run.yaml``
     The settings of the run, written first; ``resume`` refuses other settings.
 ``checkpoints/step_<N>.zip``
-    Every ``checkpoint_every`` agent steps and at the end (the last three are kept); each is a
+    Every ``checkpoint_every`` agent steps and at the end (the last ``keep_checkpoints`` are
+    kept, default three; 0 keeps all, for :func:`learning.curves.evaluate_checkpoints`); each is a
     whole SB3 model (weights, optimizer state, step counter). ``resume=True`` continues from
     the last one up to ``timesteps`` (the env restarts at a fresh episode; the random streams
     are not those of an uninterrupted run).
@@ -21,6 +22,9 @@ One network acts for every robot (each robot is one slot of the vector env, see
 ``config.yaml``
     The exact command, the scenario (name and every resolved value), seed, settings, package
     versions, wall time and throughput.
+``curve.png``
+    The training return against agent steps (:func:`learning.curves.plot_curve`; ``mrta curve
+    DIR`` adds the checkpoints' held-out performance).
 
 Timesteps are *agent* steps, SB3's count: one env step of n robots is n timesteps. Training
 episodes are seeded ``seed, seed + 1, ...`` (one per env copy) at the start and continue the
@@ -71,6 +75,7 @@ CONFIG_FILE = "config.yaml"
 RUN_FILE = "run.yaml"
 CHECKPOINTS = "checkpoints"
 TB_DIR = "tb"
+CURVE_FILE = "curve.png"
 META_NAME = "mrta.json"
 #: held-out evaluation seeds start here, far from the training seeds
 EVAL_SEED_BASE = 1_000_000
@@ -190,7 +195,7 @@ def last_checkpoint(out: str | Path) -> Path | None:
     return found[-1] if found else None
 
 
-def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any]):
+def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any], keep: int):
     from stable_baselines3.common.callbacks import BaseCallback
 
     class Checkpoints(BaseCallback):
@@ -209,8 +214,9 @@ def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any]):
         def _save(self) -> None:
             _save(self.model, folder / f"step_{self.model.num_timesteps:012d}.zip", meta)
             self.last = self.model.num_timesteps
-            for old in sorted(folder.glob("step_*.zip"))[:-KEEP_CHECKPOINTS]:
-                old.unlink(missing_ok=True)
+            if keep > 0:
+                for old in sorted(folder.glob("step_*.zip"))[:-keep]:
+                    old.unlink(missing_ok=True)
 
         def _on_rollout_start(self) -> None:
             if self.model.num_timesteps - self.last >= every:
@@ -293,6 +299,7 @@ def train(
     callbacks: list[Any] | None = None,
     command: str | None = None,
     torch_threads: int = 1,
+    keep_checkpoints: int = KEEP_CHECKPOINTS,
 ) -> TrainResult:
     """Train a parameter-shared policy and write ``out`` (module docstring).
 
@@ -313,8 +320,17 @@ def train(
     :param command: the command line to record in config.yaml (default: this call).
     :param torch_threads: torch's intra-op threads (the networks are small: one thread is
         fastest, and leaves the other cores to the env workers).
+    :param keep_checkpoints: checkpoints kept (the newest); 0 keeps every one.
     """
     _check_args(mode, algo, timesteps, envs, seed)
+    if (
+        isinstance(keep_checkpoints, bool)
+        or not isinstance(keep_checkpoints, int)
+        or keep_checkpoints < 0
+    ):
+        raise ValueError(
+            f"keep_checkpoints={keep_checkpoints!r}: must be a whole number >= 0 (0: keep all)"
+        )
     overrides = dict(overrides or {})
     auction = dict(auction or {})
     if mode == "task" and auction:
@@ -387,7 +403,8 @@ def train(
         atomic_write_text(run_file, yaml.safe_dump(settings, sort_keys=False))
         start_steps = model.num_timesteps
         every = checkpoint_every or max(1, timesteps // 10)
-        cbs = [_checkpoint_callback(out / CHECKPOINTS, every, meta), *(callbacks or [])]
+        cbs = [_checkpoint_callback(out / CHECKPOINTS, every, meta, int(keep_checkpoints)),
+               *(callbacks or [])]  # fmt: skip
         t0 = time.perf_counter()
         remaining = max(0, timesteps - start_steps)
         if remaining:
@@ -416,6 +433,12 @@ def train(
         "platform": platform.platform(),
     }
     atomic_write_text(out / CONFIG_FILE, yaml.safe_dump(config, sort_keys=False))
+    try:
+        from learning.curves import plot_curve
+
+        plot_curve(out, out / CURVE_FILE, title=f"{cfg.name}: {mode} mode, {algo}")
+    except ImportError:  # matplotlib or tensorboard missing: the model is written all the same
+        pass
     return TrainResult(out, model_path, int(model.num_timesteps), steps_per_s, wall, config, model)
 
 

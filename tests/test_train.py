@@ -266,3 +266,32 @@ def test_mrta_train_bad_input_exits_2(tiny, tmp_path, args, words):
     assert res.exit_code == 2, res.output
     assert words in res.output and "Traceback" not in res.output
     assert not (tmp_path / "r").exists()
+
+
+def test_training_curve_and_checkpoint_evaluation(trained, tiny, tmp_path, entry_points):
+    from learning.curves import checkpoints, returns
+
+    assert (trained.out / "curve.png").stat().st_size > 1000  # written by train()
+    curve = returns(trained.out)
+    assert curve and [r["step"] for r in curve] == sorted(r["step"] for r in curve)
+    assert all(b["wall_s"] >= a["wall_s"] for a, b in zip(curve, curve[1:]))
+    kept = checkpoints(trained.out / "checkpoints")
+    assert len(kept) == 3  # the default keeps the newest three
+    png = tmp_path / "c.png"
+    res = CliRunner().invoke(app, ["curve", str(trained.out), "--seeds", f"{EVAL_SEED_BASE}-{EVAL_SEED_BASE + 1}",
+                                   "--baseline", "random", "--out", str(png), "--workers", "1"])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    assert png.stat().st_size > 1000 and "random: deadline met" in res.output
+    rows = png.with_suffix(".csv").read_text().splitlines()
+    steps = [int(r.split(",")[0]) for r in rows[1:]]
+    # the kept checkpoints, and the final model unless the last checkpoint is the same step
+    assert steps[:3] == [s for s, _ in kept] and steps == sorted(steps)
+    for line in rows[1:]:
+        met = float(line.split(",")[rows[0].split(",").index("deadline_met_rate")])
+        assert 0.0 <= met <= 1.0
+    bad = CliRunner().invoke(app, ["curve", str(tmp_path), "--out", str(tmp_path / "x.png")])
+    assert bad.exit_code == 2 and "not a `mrta train` folder" in bad.output
+    bad = CliRunner().invoke(
+        app, ["curve", str(trained.out), "--baseline", "nope", "--out", str(tmp_path / "y.png")]
+    )
+    assert bad.exit_code == 2 and "nope" in bad.output

@@ -11,7 +11,7 @@ import typer
 
 from mrta.app import UsageFailure, app, fail, out_console, parse_params, parse_sets
 
-__all__ = ["train"]
+__all__ = ["train", "curve"]
 
 
 @app.command()
@@ -49,6 +49,9 @@ def train(
     checkpoint_every: Annotated[
         int | None, typer.Option(help="Agent steps between checkpoints.", min=1)
     ] = None,
+    keep_checkpoints: Annotated[
+        int, typer.Option(help="Checkpoints kept, the newest (0: all, for `mrta curve`).", min=0)
+    ] = 3,
     eval_seeds: Annotated[
         int, typer.Option(help="Held-out evaluation episodes per policy (0: none).", min=0)
     ] = 10,
@@ -73,7 +76,7 @@ def train(
             envs=envs, overrides=parse_sets(set_ or []), resume=resume,
             auction=parse_params(auction or [], "--auction"),
             hyperparams=parse_params(hp or [], "--hp"), checkpoint_every=checkpoint_every,
-            progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
+            keep_checkpoints=keep_checkpoints, progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
         )  # fmt: skip
     except (ConfigError, UsageFailure, ValueError, TypeError) as exc:
         fail(str(exc))
@@ -96,3 +99,79 @@ def train(
         fail(str(exc))
     print((eval_dir / SUMMARY_FILE).read_text())
     out_console.print(f"wrote {eval_dir}/results.csv and summary.md", highlight=False)
+
+
+@app.command()
+def curve(
+    run: Annotated[Path, typer.Argument(help="A `mrta train` output folder.")],
+    seeds: Annotated[
+        str, typer.Option(help="Held-out seeds the checkpoints play, e.g. 1000000-1000007.")
+    ] = "1000000-1000007",
+    checkpoints: Annotated[
+        Path | None, typer.Option(help="Folder of step_N.zip files (default RUN/checkpoints).")
+    ] = None,
+    baseline: Annotated[
+        list[str] | None,
+        typer.Option(
+            help="Policy spec played on the same seeds and drawn as a line, e.g. "
+            "guerrero_oliver:interference=polynomial; repeatable."
+        ),
+    ] = None,
+    set_: Annotated[
+        list[str] | None,
+        typer.Option("--set", "-s", help="Dotted scenario override KEY=VALUE; repeatable."),
+    ] = None,
+    out: Annotated[Path | None, typer.Option(help="PNG to write (default RUN/curve.png).")] = None,
+    workers: Annotated[int, typer.Option(help="Episodes run at once.", min=1)] = 2,
+) -> None:
+    """Evaluate every checkpoint of a training run on held-out seeds and draw its curve (the
+    training return, and deadlines met against training minutes beside the baselines); the
+    figures also go to a CSV beside the PNG."""
+    import csv
+
+    from learning.curves import evaluate_checkpoints, plot_curve
+    from learning.episodes import EpisodeJob, ci95, run_episodes
+    from learning.train import read_model_meta
+    from mrta.app import parse_int_list, user_errors
+    from mrta_env.files import check_output_path
+
+    with user_errors():
+        seed_list = parse_int_list(seeds, "--seeds", 0, 2**31 - 1)
+        overrides = parse_sets(set_ or [])
+        if not (run / "model.zip").is_file() and not (checkpoints or run / "checkpoints").is_dir():
+            raise UsageFailure(
+                f"RUN {str(run)!r}: not a `mrta train` folder (no model.zip, no checkpoints/)"
+            )
+        png = out if out is not None else run / "curve.png"
+        check_output_path(png, "--out", kind="file", suffixes=(".png",))
+        import baselines
+
+        specs = [baselines.parse_policy_spec(b) for b in baseline or []]
+        for name, params in specs:
+            baselines.make(name, **params)  # a bad spec is refused before anything runs
+        rows = evaluate_checkpoints(run, seed_list, checkpoints, overrides, workers)
+        meta = read_model_meta(rows[-1]["path"])
+        over = {**(meta.get("overrides") or {}), **overrides}
+        jobs = [EpisodeJob(meta["scenario"], over, n, p, s) for n, p in specs for s in seed_list]
+        results = run_episodes(jobs, workers) if jobs else []
+        refs = {}
+        for i, spec in enumerate(baseline or []):
+            mine = results[i * len(seed_list) : (i + 1) * len(seed_list)]
+            refs[spec] = ci95([r["deadline_met_rate"] for r in mine])[0]
+        plot_curve(run, png, evaluations=rows, references=refs,
+                   title=f"{run.name}: held-out seeds {seeds}")  # fmt: skip
+        table = png.with_suffix(".csv")
+        with open(table, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w.writeheader()
+            w.writerows(rows)
+    for r in rows:
+        out_console.print(
+            f"step {r['step']:>10,}  {r['wall_s'] / 60:6.1f} min  deadline met "
+            f"{r['deadline_met_rate']:.3f} ± {r['deadline_met_rate_ci95']:.3f}  on time "
+            f"{r['on_time']:.1f}",
+            highlight=False,
+        )
+    for spec, v in refs.items():
+        out_console.print(f"{spec}: deadline met {v:.3f}", highlight=False)
+    out_console.print(f"wrote {png} and {table}", highlight=False)
