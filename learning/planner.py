@@ -50,6 +50,8 @@ class RolloutPlanner(GuerreroOliver):
     :param offsets: candidate sizes relative to the auction's choice.
     :param interference: the auction's interference model (as ``guerrero_oliver``).
     :param model: the auction's model file (as ``guerrero_oliver``).
+    :param deadline_mode: the auction's reading of eq. 1's DL (as ``guerrero_oliver``:
+        ``full``, the paper's, or ``remaining``).
     """
 
     def __init__(
@@ -58,8 +60,9 @@ class RolloutPlanner(GuerreroOliver):
         offsets: tuple[int, ...] | list[int] = (-1, 0, 1, 2),
         interference: str = "polynomial",
         model: str = "default",
+        deadline_mode: str = "full",
     ):
-        super().__init__(interference=interference, model=model)
+        super().__init__(interference=interference, model=model, deadline_mode=deadline_mode)
         if horizon is not None and int(horizon) < 1:
             raise ValueError(f"horizon={horizon}: must be >= 1 tick or None")
         offsets = [int(o) for o in offsets]
