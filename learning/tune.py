@@ -80,6 +80,7 @@ __all__ = [
     "default_objective",
     "tune",
     "TuneError",
+    "coefficient_table",
     "RESULT_FILE",
     "MODEL_FILE",
 ]
@@ -368,6 +369,32 @@ def _space(policy: str, name: str | None, bins: int) -> SearchSpace:
     if not 1 <= int(bins) <= 7:
         raise TuneError(f"bins={bins}: must be 1..7")
     return table[key](int(bins)) if key == "guerrero_oliver:bins" else table[key]()
+
+
+def coefficient_table(
+    tuned: str | Path, distances: Sequence[float] | None = None
+) -> list[dict[str, float]]:
+    """α, β, γ of I(N) (paper 1, eq. 4, per 1000 ticks) at ``distances`` (default D1..D7) from
+    a tuned model file (``OUT/model.yaml``), beside this world's fit (the shipped model) and
+    paper 1's Table 1 (linear in between, as the auction reads them): one row per distance,
+    keys ``d``, ``tuned_alpha`` ... ``paper_gamma``."""
+    from baselines.guerrero_oliver import DEFAULT_MODEL_PATH
+    from baselines.interference_model import PAPER_TABLE1, load_model
+    from mrta_env.papers import PAPER1_DISTANCES
+
+    models = {
+        "tuned": load_model(tuned),
+        "fitted": load_model(DEFAULT_MODEL_PATH),
+        "paper": PAPER_TABLE1,
+    }
+    rows = []
+    for d in distances if distances is not None else PAPER1_DISTANCES:
+        row = {"d": float(d)}
+        for label, m in models.items():
+            a, b, g = m.polynomial.at(float(d))
+            row.update({f"{label}_alpha": a, f"{label}_beta": b, f"{label}_gamma": g})
+        rows.append(row)
+    return rows
 
 
 # --------------------------------------------------------------------------- objective
