@@ -31,6 +31,23 @@ from mrta_env.kernel import Flag, Param, RobotFloat, RobotInt, Status, TaskFloat
 from mrta_env.papers import work_capacity
 from mrta_env.records import RobotRecord, TaskRecord, episode_metrics
 
+#: :func:`mrta_env.kernel.tick` compiled per argument signature (:func:`_compiled_tick`)
+_TICK_ENTRIES: dict[tuple, object] = {}
+
+
+def _compiled_tick(args: tuple) -> object:
+    """:func:`mrta_env.kernel.tick` compiled for the types of ``args``, to be called without
+    numba's dispatcher, which resolves the types of all 15 arguments on every call (about
+    0.4 µs of the 11 µs a tick takes at 10 robots, ``mrta bench``). A world's arrays keep
+    their types for its whole life, so a world looks its entry up once."""
+    import numba
+
+    sig = tuple(numba.typeof(a) for a in args)
+    fn = _TICK_ENTRIES.get(sig)
+    if fn is None:
+        fn = _TICK_ENTRIES[sig] = kn.tick.compile(sig)
+    return fn
+
 __all__ = ["World"]
 
 _WANDER_POOL = 1024
@@ -274,6 +291,7 @@ class World:
         if self.space is not None:
             self._rebuild_space()
         state = self.__dict__.copy()
+        state.pop("_tick_fn", None)  # compiled code: looked up again by the copy
         if self.space is not None:
             for key in ("space", "_task_bodies", "_read_buf", "_write_buf", "_batch_io"):
                 del state[key]
@@ -520,12 +538,16 @@ class World:
         noise_period = self.cfg.behaviour.noise_period
         dt = 1.0 / self.substeps
         space = self.space
-        tick_fn = kn.tick
         RF, RI, TF, TI, known = self.RF, self.RI, self.TF, self.TI, self.known
         P, F = self.P, self.F
         vel, wander, wptr = self.vel_out, self.wander, self.wander_ptr
         gh, gn = self.grid_head, self.grid_next
         body_pos = self._body_pos
+        tick_fn = self.__dict__.get("_tick_fn")
+        if tick_fn is None:
+            tick_fn = self._tick_fn = _compiled_tick(
+                (RF, RI, TF, TI, known, P, F, body_pos, 2, vel, wander, wptr, gh, gn, self.tick)
+            )
         substeps = range(self.substeps)
         timer = self.physics_timer
         io = self._batch_io if space is not None else None
