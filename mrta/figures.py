@@ -270,10 +270,27 @@ def _lines(
     return drawn
 
 
+#: a legend with more entries than this, or a label longer than _LONG_LABEL characters, goes
+#: below the axes (inside them it would cover the data or squeeze the axes to nothing)
+_CROWDED = 6
+_LONG_LABEL = 40
+
+
 def _legend(ax: Any, **kw: Any) -> None:
     handles, labels = ax.get_legend_handles_labels()
-    if handles:
+    if not handles:
+        return
+    if len(labels) <= _CROWDED and max(len(x) for x in labels) <= _LONG_LABEL:
         ax.legend(**kw)
+        return
+    fig = ax.figure
+    if fig.legends:  # one legend below per figure
+        return
+    ncols = 1 if max(len(x) for x in labels) > _LONG_LABEL else 2
+    fig.legend(handles, labels, loc="outside lower center", ncols=ncols, fontsize=7)
+    w, h = fig.get_size_inches()
+    rows = -(-len(labels) // ncols)
+    fig.set_size_inches(max(w, 7.0), h + 0.17 * rows)
 
 
 def _ticks_note(df: pd.DataFrame) -> str:

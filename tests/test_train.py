@@ -295,3 +295,23 @@ def test_training_curve_and_checkpoint_evaluation(trained, tiny, tmp_path, entry
         app, ["curve", str(trained.out), "--baseline", "nope", "--out", str(tmp_path / "y.png")]
     )
     assert bad.exit_code == 2 and "nope" in bad.output
+
+
+@pytest.mark.parametrize("mode", ["task", "bid"])
+def test_shipped_models_play_the_deadline_preset(mode):
+    from pathlib import Path
+
+    from baselines.rollout import run_episode
+    from learning.learned import LearnedPolicy
+
+    path = Path(__file__).parent.parent / "learning" / "models" / f"deadline_{mode}.zip"
+    policy = LearnedPolicy(path=str(path))
+    meta = read_model_meta(path)
+    assert meta["scenario"] == "deadline" and meta["shape"]["mode"] == mode
+    assert meta["overrides"]["tasks.deadline"] == 900 and meta["shape"]["robots"] == 10
+    over = {"tasks.deadline": 900, "world.ticks": 3000}
+    m = run_episode("deadline", policy, EVAL_SEED_BASE, overrides=over)
+    assert m["tasks_finished"] >= 1  # it plays and delivers; its figures are in docs/learning.md
+    # the files that document it sit beside it
+    for suffix in (".config.yaml", ".eval.md", ".curve.png"):
+        assert (path.parent / f"deadline_{mode}{suffix}").is_file(), suffix
