@@ -142,18 +142,27 @@ def evaluate_checkpoints(
     return rows
 
 
+#: how the panels name the metrics
+_METRIC_LABELS = {
+    "deadline_met_rate": "deadline met (of the objects finished)",
+    "on_time": "deadlines met per episode",
+    "tasks_finished": "objects finished per episode",
+}
+
+
 def plot_curve(
     out: str | Path,
     path: str | Path,
     evaluations: Sequence[Mapping[str, Any]] | None = None,
-    references: Mapping[str, float] | None = None,
-    metric: str = "deadline_met_rate",
+    references: Mapping[str, float | Mapping[str, float]] | None = None,
+    metrics: Sequence[str] = ("deadline_met_rate", "on_time"),
     title: str | None = None,
 ) -> Path:
     """Draw the run's curve into ``path`` (PNG): the episode return against agent steps, and,
-    with ``evaluations`` (:func:`evaluate_checkpoints`), ``metric`` on held-out seeds
-    (mean ± 95% CI) against training minutes, with ``references`` (label -> value, e.g. the
-    baselines on the same seeds) as horizontal lines."""
+    with ``evaluations`` (:func:`evaluate_checkpoints`), one panel per metric of ``metrics``
+    on held-out seeds (mean ± 95% CI) against training minutes, with ``references`` (label ->
+    value, or label -> {metric: value}: e.g. the baselines on the same seeds) as horizontal
+    lines."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -162,8 +171,11 @@ def plot_curve(
     from mrta_env.files import atomic_write
 
     curve = returns(out)
-    panels = 2 if evaluations else 1
-    fig, axes = plt.subplots(1, panels, figsize=(5.2 * panels, 3.6), squeeze=False)
+    metrics = list(metrics) if evaluations else []
+    panels = 1 + len(metrics)
+    refs = dict(references or {})
+    fig, axes = plt.subplots(1, panels, figsize=(4.6 * panels, 3.7), squeeze=False,
+                             layout="constrained")  # fmt: skip
     ax = axes[0][0]
     if curve:
         ax.plot([r["step"] for r in curve], [r["value"] for r in curve], lw=1.2)
@@ -171,23 +183,27 @@ def plot_curve(
     ax.set_ylabel("episode return (team reward)")
     ax.set_title("training return (last 100 episodes)")
     ax.grid(alpha=0.3)
-    if evaluations:
-        ax = axes[0][1]
+    for k, metric in enumerate(metrics, start=1):
+        ax = axes[0][k]
         xs = [r["wall_s"] / 60 for r in evaluations]
         ys = [r[metric] for r in evaluations]
         es = [0.0 if not math.isfinite(r[f"{metric}_ci95"]) else r[f"{metric}_ci95"]
               for r in evaluations]  # fmt: skip
         ax.errorbar(xs, ys, yerr=es, marker="o", ms=3, capsize=2, label="learned (checkpoints)")
-        for i, (label, value) in enumerate((references or {}).items()):
-            ax.axhline(value, ls="--", lw=1, color=f"C{i + 1}", label=label)
+        for i, (label, value) in enumerate(refs.items()):
+            v = value.get(metric) if isinstance(value, Mapping) else (value if k == 1 else None)
+            if v is not None and math.isfinite(v):
+                ax.axhline(v, ls="--", lw=1, color=f"C{i + 1}", label=label)
         ax.set_xlabel("training wall time (min)")
-        ax.set_ylabel(metric.replace("_", " "))
-        ax.set_title(f"held-out seeds (n = {evaluations[0]['n']})")
+        ax.set_ylabel(_METRIC_LABELS.get(metric, metric.replace("_", " ")))
+        ax.set_title(f"held-out seeds (n = {int(evaluations[0]['n'])})")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="lower right")
+    if metrics:
+        fig.legend(*axes[0][1].get_legend_handles_labels(), loc="outside lower center",
+                   ncols=2, fontsize=7)  # fmt: skip
+        fig.set_size_inches(4.6 * panels, 3.7 + 0.17 * (-(-(len(refs) + 1) // 2)))
     if title:
         fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
     path = Path(path)
     atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
     plt.close(fig)

@@ -101,6 +101,16 @@ def train(
     out_console.print(f"wrote {eval_dir}/results.csv and summary.md", highlight=False)
 
 
+def _short_spec(spec: str) -> str:
+    """A policy spec for a legend: file paths among its values by their file name alone."""
+    name, _, params = spec.partition(":")
+    parts = []
+    for item in filter(None, params.split(",")):
+        key, _, value = item.partition("=")
+        parts.append(f"{key}={Path(value).stem}" if "/" in value else item)
+    return name + (" " + ", ".join(parts) if parts else "")
+
+
 @app.command()
 def curve(
     run: Annotated[Path, typer.Argument(help="A `mrta train` output folder.")],
@@ -130,7 +140,7 @@ def curve(
     import csv
 
     from learning.curves import evaluate_checkpoints, plot_curve
-    from learning.episodes import EpisodeJob, ci95, run_episodes
+    from learning.episodes import EpisodeJob, ci95, on_time, run_episodes
     from learning.train import read_model_meta
     from mrta.app import parse_int_list, user_errors
     from mrta_env.files import check_output_path
@@ -157,7 +167,10 @@ def curve(
         refs = {}
         for i, spec in enumerate(baseline or []):
             mine = results[i * len(seed_list) : (i + 1) * len(seed_list)]
-            refs[spec] = ci95([r["deadline_met_rate"] for r in mine])[0]
+            refs[_short_spec(spec)] = {
+                "deadline_met_rate": ci95([r["deadline_met_rate"] for r in mine])[0],
+                "on_time": ci95([on_time(r) for r in mine])[0],
+            }
         plot_curve(run, png, evaluations=rows, references=refs,
                    title=f"{run.name}: held-out seeds {seeds}")  # fmt: skip
         table = png.with_suffix(".csv")
@@ -173,5 +186,8 @@ def curve(
             highlight=False,
         )
     for spec, v in refs.items():
-        out_console.print(f"{spec}: deadline met {v:.3f}", highlight=False)
+        out_console.print(
+            f"{spec}: deadline met {v['deadline_met_rate']:.3f}, on time {v['on_time']:.1f}",
+            highlight=False,
+        )
     out_console.print(f"wrote {png} and {table}", highlight=False)
