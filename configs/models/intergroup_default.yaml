@@ -6,9 +6,9 @@ features:
 - robots_aligned
 - robots_own_near
 coefficients:
-- 0.018745878538108204
-- -0.026454056195635865
-- -0.02545840983413924
+- 0.30303215915812665
+- -0.27900656083396114
+- -0.4644618743532023
 floor: 0.1
 ceiling: 1.0
 source:
@@ -34,67 +34,67 @@ source:
   ticks: 10000
   command: mrta fit-intergroup --out configs/models/intergroup_default.yaml --seeds
     0-1 --ticks 10000 --workers 2 --eval-seeds 100-105 --deadlines 900,1200 --report
-    runs/intergroup/REPORT.md --table runs/intergroup/measurements.csv
+    runs/intergroup/REPORT.md
   date: '2026-12-14'
   fit:
-    rows: 861
-    rmse: 0.027372966083537856
-    r2: 0.00863598781601993
+    rows: 735
+    rmse: 0.0451735249526368
+    r2: 0.3383499760538642
   mean_factor:
   - config: 2+2+2
     distance: 150.0
-    factor: 0.9877535159452795
+    factor: 0.9554230523821273
   - config: 2+2+2
     distance: 250.0
-    factor: 0.9974314665555306
+    factor: 0.9506407133390822
   - config: 2+2+2
     distance: 350.0
-    factor: 0.9927029181560078
+    factor: 0.9741289638312295
   - config: 2+2+2+2
     distance: 150.0
-    factor: 0.9835389170159966
+    factor: 0.9188133466330825
   - config: 2+2+2+2
     distance: 250.0
-    factor: 0.9946280593325877
+    factor: 0.937167510960454
   - config: 2+2+2+2
     distance: 350.0
-    factor: 0.9932080571336594
+    factor: 0.9668445440824496
   - config: 2+4
     distance: 150.0
-    factor: 0.9962497627776904
+    factor: 0.9669446808302183
   - config: 2+4
     distance: 250.0
-    factor: 0.9959951474156933
+    factor: 0.975751873405038
   - config: 2+4
     distance: 350.0
-    factor: 0.9958841951737488
+    factor: 0.974953157004333
   - config: 3+3
     distance: 150.0
-    factor: 1.008396401693747
+    factor: 0.9757882770278729
   - config: 3+3
     distance: 250.0
-    factor: 0.9947146118526631
+    factor: 0.9699315601189797
   - config: 3+3
     distance: 350.0
-    factor: 0.9996595693051998
+    factor: 0.9901294510262503
   - config: 3+3+3
     distance: 150.0
-    factor: 1.0086051549689286
+    factor: 0.9141499081233803
   - config: 3+3+3
     distance: 250.0
-    factor: 0.9921881248582575
+    factor: 0.9452942081846541
   - config: 3+3+3
     distance: 350.0
-    factor: 0.9952095114051455
+    factor: 0.9655094449217348
   - config: 5+3
     distance: 150.0
-    factor: 0.9936361430824311
+    factor: 0.9709329351029103
   - config: 5+3
     distance: 250.0
-    factor: 0.9883043554506435
+    factor: 0.9451505090316824
   - config: 5+3
     distance: 350.0
-    factor: 0.9964275678300676
+    factor: 0.9662126687366906
   evaluation:
   - deadline: 900
     seeds:
@@ -105,20 +105,20 @@ source:
     - 104
     - 105
     without:
-      mean: 0.18079742646313526
-      ci95: 0.04293771659879426
+      mean: 0.4601859070852712
+      ci95: 0.0321281551250041
     with:
-      mean: 0.1742076623286042
-      ci95: 0.025331699732189975
+      mean: 0.6250565286674351
+      ci95: 0.05439046655657216
     difference:
-      mean: -0.006589764134531037
-      ci95: 0.029313983181498367
+      mean: 0.1648706215821639
+      ci95: 0.057443078891036746
     tasks_finished:
-      without: 82.66666666666667
-      with: 82.16666666666667
+      without: 113.33333333333333
+      with: 118.0
     mean_coalition:
-      without: 3.8815649769912217
-      with: 3.898526107949728
+      without: 2.898336886849675
+      with: 3.1045696892970285
   - deadline: 1200
     seeds:
     - 100
@@ -128,17 +128,17 @@ source:
     - 104
     - 105
     without:
-      mean: 0.38960743407528886
-      ci95: 0.06868112542778752
+      mean: 0.7748697483649263
+      ci95: 0.05683248718082229
     with:
-      mean: 0.4389198524397046
-      ci95: 0.04259854232244088
+      mean: 0.8865407812609578
+      ci95: 0.014991228709812955
     difference:
-      mean: 0.04931241836441582
-      ci95: 0.07419509619817403
+      mean: 0.11167103289603171
+      ci95: 0.07064298843518033
     tasks_finished:
-      without: 77.33333333333333
-      with: 79.33333333333333
+      without: 94.33333333333333
+      with: 98.5
     mean_coalition:
-      without: 3.127844905390708
-      with: 3.1089070961239513
+      without: 2.170885672222903
+      with: 2.3024647590995158
