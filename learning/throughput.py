@@ -23,6 +23,9 @@ from learning.train import make_env, train
 
 __all__ = ["measure", "raw_steps_per_s"]
 
+#: untimed steps before the raw env is timed (numba's cache load, first allocations)
+WARMUP = 100
+
 
 def raw_steps_per_s(
     scenario: Any, mode: str, steps: int = 1000, overrides: dict[str, Any] | None = None
@@ -31,8 +34,10 @@ def raw_steps_per_s(
     env = make_env(mode, scenario, overrides, {})
     rng = np.random.default_rng(0)
     env.reset(seed=0)
-    t0 = time.perf_counter()
-    for _ in range(steps):
+    t0 = 0.0
+    for i in range(WARMUP + steps):
+        if i == WARMUP:  # compiled code loaded, caches warm: the timed steps start here
+            t0 = time.perf_counter()
         if not env.agents:
             env.reset()
         if mode == "task":

@@ -13,7 +13,10 @@ The adapter is two thin layers around SB3's own vector envs, so the auto-reset, 
 1. :class:`StackedAgents` turns a ParallelEnv whose agents all live for the whole episode into
    one gymnasium ``Env`` with stacked observations ``(n, *obs)`` and actions ``(n, *act)``
    (``Discrete(k)`` becomes ``MultiDiscrete([k] * n)``); the per-agent rewards and infos travel
-   in ``info["rewards"]`` and ``info["agents"]``; ``action_masks()`` is the wrapped env's.
+   in ``info["rewards"]`` and ``info["agents"]``; ``action_masks()`` is the wrapped env's. The
+   agents' infos leave out the base env's ``action_mask`` array: the learner's masks are
+   ``action_masks()`` (for the task-choice env, the decision masks), and SB3 deep-copies every
+   info on every step.
 2. ``DummyVecEnv`` (``envs == 1``) or ``SubprocVecEnv`` (one worker process per copy) runs E
    copies; SB3 sets ``TimeLimit.truncated = truncated and not terminated`` and stores the
    final observation as ``terminal_observation`` before resetting.
@@ -106,9 +109,15 @@ class StackedAgents(gymnasium.Env):
             self.observation_space.dtype
         )
 
+    def _infos(self, infos: dict[str, Any]) -> list[dict[str, Any]]:
+        return [
+            {k: v for k, v in infos.get(a, {}).items() if k != "action_mask"}
+            for a in self.agents_order
+        ]
+
     def reset(self, seed: int | None = None, options: dict | None = None):
         obs, infos = self.par.reset(seed=seed, options=options)
-        return self._stack(obs), {"agents": [infos.get(a, {}) for a in self.agents_order]}
+        return self._stack(obs), {"agents": self._infos(infos)}
 
     def step(self, action: np.ndarray):
         if self._discrete:
@@ -124,7 +133,7 @@ class StackedAgents(gymnasium.Env):
         r = np.array([float(rewards[a]) for a in self.agents_order], np.float32)
         terminated = any(bool(terms[a]) for a in self.agents_order)
         truncated = any(bool(truncs[a]) for a in self.agents_order) and not terminated
-        info = {"agents": [infos.get(a, {}) for a in self.agents_order], "rewards": r}
+        info = {"agents": self._infos(infos), "rewards": r}
         return self._stack(obs), float(r.mean()), terminated, truncated, info
 
     def action_masks(self) -> np.ndarray:
