@@ -70,6 +70,16 @@ def _unstack_space(space: gymnasium.Space) -> gymnasium.Space:
     return spaces.Box(space.low[0], space.high[0], dtype=space.dtype)
 
 
+class _AgentInfos(list):
+    """One step's per-agent infos. SB3's ``DummyVecEnv`` deep-copies every info on every step
+    (0.3 ms a step for ten agents' small dicts, a tenth of a training step); these lists are
+    built fresh each step and :class:`AgentSlots` copies each entry into its slot's own dict,
+    so a deep copy may share them."""
+
+    def __deepcopy__(self, memo: dict) -> _AgentInfos:
+        return self
+
+
 class StackedAgents(gymnasium.Env):
     """A ParallelEnv as one gymnasium Env, its agents stacked along the first axis.
 
@@ -109,11 +119,11 @@ class StackedAgents(gymnasium.Env):
             self.observation_space.dtype
         )
 
-    def _infos(self, infos: dict[str, Any]) -> list[dict[str, Any]]:
-        return [
+    def _infos(self, infos: dict[str, Any]) -> _AgentInfos:
+        return _AgentInfos(
             {k: v for k, v in infos.get(a, {}).items() if k != "action_mask"}
             for a in self.agents_order
-        ]
+        )
 
     def reset(self, seed: int | None = None, options: dict | None = None):
         obs, infos = self.par.reset(seed=seed, options=options)
