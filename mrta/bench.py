@@ -539,6 +539,11 @@ def bench_training(quick: bool = False, progress: bool = True) -> dict[str, Any]
     timesteps = TRAINING_TIMESTEPS_QUICK if quick else TRAINING_TIMESTEPS
     raw_steps = 200 if quick else 1000
     runs = []
+    # untimed: the process's first training pays one-off costs (torch's first forward and
+    # backward, lazy imports) that the mode measured first would otherwise carry alone
+    for mode in ("task", "bid"):
+        measure("deadline", mode, timesteps=TRAINING_TIMESTEPS_QUICK, raw_steps=10,
+                hyperparams={"n_steps": 256})  # fmt: skip
     for mode in _progress(("task", "bid"), progress, "training", 2):
         r = measure("deadline", mode, timesteps=timesteps, raw_steps=raw_steps,
                     hyperparams={"n_steps": 256})  # fmt: skip
