@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from learning.episodes import EpisodeJob, ci95, on_time, run_episodes
-from learning.train import CHECKPOINTS, TB_DIR, read_model_meta
+from learning.run_files import CHECKPOINTS, TB_DIR, read_model_meta
 
 __all__ = ["returns", "checkpoints", "evaluate_checkpoints", "plot_curve", "RETURN_TAG"]
 

@@ -50,6 +50,17 @@ from typing import Any
 import yaml
 
 import baselines
+from learning.run_files import (
+    CHECKPOINTS,
+    CONFIG_FILE,
+    CURVE_FILE,
+    META_NAME,
+    MODEL_FILE,
+    RUN_FILE,
+    TB_DIR,
+    last_checkpoint,
+    read_model_meta,
+)
 from mrta_env.config import load_scenario
 from mrta_env.files import atomic_write, atomic_write_text
 
@@ -70,13 +81,6 @@ __all__ = [
 
 MODES = ("bid", "task")
 ALGOS = ("ppo", "maskable_ppo")
-MODEL_FILE = "model.zip"
-CONFIG_FILE = "config.yaml"
-RUN_FILE = "run.yaml"
-CHECKPOINTS = "checkpoints"
-TB_DIR = "tb"
-CURVE_FILE = "curve.png"
-META_NAME = "mrta.json"
 #: held-out evaluation seeds start here, far from the training seeds
 EVAL_SEED_BASE = 1_000_000
 KEEP_CHECKPOINTS = 3
@@ -139,27 +143,6 @@ def _describe(shape: dict[str, Any]) -> str:
     )
 
 
-def read_model_meta(path: str | Path) -> dict[str, Any]:
-    """The metadata :func:`train` stored in a model file; ``ValueError`` if it is not one."""
-    path = Path(path)
-    if not path.is_file():
-        raise ValueError(f"path={str(path)!r}: no such model file (write one with `mrta train`)")
-    try:
-        with zipfile.ZipFile(path) as z:
-            meta = json.loads(z.read(META_NAME))
-    except (zipfile.BadZipFile, KeyError, ValueError, OSError) as exc:
-        why = (
-            "not a zip file" if isinstance(exc, zipfile.BadZipFile) else f"no readable {META_NAME}"
-        )
-        raise ValueError(
-            f"path={str(path)!r} is not a model written by `mrta train` ({why})"
-        ) from None
-    missing = [k for k in ("shape", "algo", "auction") if k not in meta]
-    if missing:
-        raise ValueError(f"path={str(path)!r}: its {META_NAME} lacks {', '.join(missing)}")
-    return meta
-
-
 def check_shape(
     meta: dict[str, Any], shape: dict[str, Any], path: str | Path, any_team_size: bool = False
 ) -> None:
@@ -187,12 +170,6 @@ def _save(model: Any, path: Path, meta: dict[str, Any]) -> None:
             z.writestr(META_NAME, json.dumps(meta, indent=1, sort_keys=True))
 
     atomic_write(path, write, durable=True)
-
-
-def last_checkpoint(out: str | Path) -> Path | None:
-    """The newest checkpoint in ``out/checkpoints``, if any."""
-    found = sorted((Path(out) / CHECKPOINTS).glob("step_*.zip"))
-    return found[-1] if found else None
 
 
 def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any], keep: int):
