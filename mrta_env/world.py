@@ -42,6 +42,8 @@ def _compiled_tick(args: tuple) -> object:
     their types for its whole life, so a world looks its entry up once."""
     import numba
 
+    if not hasattr(kn.tick, "compile"):  # NUMBA_DISABLE_JIT: the kernel runs as Python
+        return kn.tick
     sig = tuple(numba.typeof(a) for a in args)
     fn = _TICK_ENTRIES.get(sig)
     if fn is None:
