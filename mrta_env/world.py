@@ -50,6 +50,7 @@ def _compiled_tick(args: tuple) -> object:
         fn = _TICK_ENTRIES[sig] = kn.tick.compile(sig)
     return fn
 
+
 __all__ = ["World"]
 
 _WANDER_POOL = 1024

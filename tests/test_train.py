@@ -274,7 +274,7 @@ def test_training_curve_and_checkpoint_evaluation(trained, tiny, tmp_path, entry
     assert (trained.out / "curve.png").stat().st_size > 1000  # written by train()
     curve = returns(trained.out)
     assert curve and [r["step"] for r in curve] == sorted(r["step"] for r in curve)
-    assert all(b["wall_s"] >= a["wall_s"] for a, b in zip(curve, curve[1:]))
+    assert all(b["wall_s"] >= a["wall_s"] for a, b in zip(curve, curve[1:], strict=False))
     kept = checkpoints(trained.out / "checkpoints")
     assert len(kept) == 3  # the default keeps the newest three
     png = tmp_path / "c.png"
