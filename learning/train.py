@@ -34,6 +34,7 @@ apart from them.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import functools
 import json
@@ -42,6 +43,7 @@ import shlex
 import sys
 import time
 import zipfile
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -206,6 +208,22 @@ def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any], keep: i
             self._save()
 
     return Checkpoints()
+
+
+@contextlib.contextmanager
+def _no_distribution_checks() -> Iterator[None]:
+    """torch's argument checks of its distributions off while training, the previous setting
+    restored after: the policy builds its action distribution three times per step and the
+    checks (a debugging aid, on by default) cost about 5% of a task-mode training step; a
+    non-finite output still fails, in the sampling."""
+    import torch
+
+    before = torch.distributions.Distribution._validate_args
+    torch.distributions.Distribution.set_default_validate_args(False)
+    try:
+        yield
+    finally:
+        torch.distributions.Distribution.set_default_validate_args(before)
 
 
 def _versions() -> dict[str, str]:
@@ -385,8 +403,9 @@ def train(
         t0 = time.perf_counter()
         remaining = max(0, timesteps - start_steps)
         if remaining:
-            model.learn(total_timesteps=remaining, callback=cbs, progress_bar=progress,
-                        reset_num_timesteps=not resume, tb_log_name=f"{mode}_{algo}")  # fmt: skip
+            with _no_distribution_checks():
+                model.learn(total_timesteps=remaining, callback=cbs, progress_bar=progress,
+                            reset_num_timesteps=not resume, tb_log_name=f"{mode}_{algo}")  # fmt: skip
         wall = time.perf_counter() - t0
     finally:
         venv.close()
