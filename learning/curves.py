@@ -21,8 +21,9 @@ from typing import Any
 
 import numpy as np
 
-from learning.episodes import EpisodeJob, ci95, on_time, run_episodes
+from learning.episodes import EpisodeJob, on_time, run_episodes
 from learning.run_files import CHECKPOINTS, TB_DIR, read_model_meta
+from mrta_env.stats import ci95
 
 __all__ = ["returns", "checkpoints", "evaluate_checkpoints", "plot_curve", "RETURN_TAG"]
 

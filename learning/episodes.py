@@ -3,20 +3,17 @@
 :func:`run_episode` plays it through the project's episode loop
 (:func:`baselines.rollout.run_episode`) and :func:`run_episodes` runs many on the project's
 process pool (:mod:`mrta_env.workers`). Also the 95% interval and the on-time count the
-learning reports use.
+learning reports use (the 95% interval is :func:`mrta_env.stats.ci95`).
 """
 
 from __future__ import annotations
 
 import importlib
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
-__all__ = ["EpisodeJob", "run_episode", "run_episodes", "ci95", "on_time"]
+__all__ = ["EpisodeJob", "run_episode", "run_episodes", "on_time"]
 
 
 @dataclass(frozen=True)
@@ -51,20 +48,6 @@ def run_episodes(jobs: Sequence[EpisodeJob], workers: int = 1) -> list[dict[str,
     from mrta_env.workers import run_all
 
     return run_all(run_episode, [(j,) for j in jobs], workers)
-
-
-def ci95(values: Sequence[float]) -> tuple[float, float]:
-    """Mean and 95% confidence half-width (Student t) of the finite values; NaN when undefined."""
-    from scipy import stats
-
-    a = np.asarray([float(v) for v in values], dtype=float)
-    a = a[np.isfinite(a)]
-    if a.size == 0:
-        return math.nan, math.nan
-    if a.size == 1:
-        return float(a[0]), math.nan
-    sem = float(a.std(ddof=1)) / math.sqrt(a.size)
-    return float(a.mean()), float(stats.t.ppf(0.975, a.size - 1) * sem)
 
 
 def on_time(metrics: Mapping[str, float]) -> float:

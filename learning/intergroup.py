@@ -39,7 +39,8 @@ from baselines.intergroup_model import (
     features,
     save_intergroup,
 )
-from learning.episodes import EpisodeJob, ci95, run_episodes
+from learning.episodes import EpisodeJob, run_episodes
+from mrta_env.stats import ci95
 
 __all__ = [
     "FixedTeams",

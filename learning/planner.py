@@ -212,7 +212,7 @@ def compare(
     the planner's compute per decision."""
     import numpy as np
 
-    from learning.episodes import ci95
+    from mrta_env.stats import ci95
     from mrta_env.workers import run_all
 
     planner = {"horizon": horizon, "offsets": list(offsets)}

@@ -67,7 +67,8 @@ from typing import Any
 
 import numpy as np
 
-from learning.episodes import EpisodeJob, ci95, on_time, run_episode, run_episodes
+from learning.episodes import EpisodeJob, on_time, run_episode, run_episodes
+from mrta_env.stats import ci95
 
 __all__ = [
     "Param",

@@ -83,7 +83,6 @@ from mrta.results import (
     read_rows,
     refuse_link,
 )
-from mrta.stats import ci95
 from mrta.summary import main_metrics, summarize
 from mrta.teams import PAPER2_TEAMS, team_capacities, team_label
 from mrta_env.config import ConfigError, ScenarioConfig, load_scenario
@@ -93,6 +92,7 @@ from mrta_env.files import (
     folder_lock,
     remove_temp_files,
 )
+from mrta_env.stats import ci95
 
 if TYPE_CHECKING:
     import pandas as pd

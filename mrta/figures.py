@@ -3,7 +3,7 @@
 ``make_figures(df, exp, out_dir)`` draws every figure the experiment's grid keys and metric
 columns allow, and returns the paths written (PNG, written atomically). Each figure is the
 analogue of a paper figure; points are means over the seeds, error bars 95% confidence
-intervals (Student t, :func:`mrta.stats.ci95`).
+intervals (Student t, :func:`mrta_env.stats.ci95`).
 
 ========================  =====================================================  =====================
 file                      drawn when                                             analogue of
@@ -43,13 +43,13 @@ from matplotlib.figure import Figure
 from mrta.experiment import ExperimentConfig, load_experiment
 from mrta.labels import grid_value_label, policy_labels
 from mrta.results import layout
-from mrta.stats import ci95
 from mrta.teams import team_label
 from mrta_env import task_kinds
 from mrta_env.config import ConfigError, load_scenario
 from mrta_env.files import atomic_write
 from mrta_env.papers import PAPER1_DISTANCES
 from mrta_env.records import LATENESS_BINS
+from mrta_env.stats import ci95
 
 if TYPE_CHECKING:
     import pandas as pd

@@ -12,9 +12,9 @@ from mrta.experiment import ExperimentConfig
 from mrta.grid import SEED_COLUMN, as_experiment
 from mrta.labels import fmt_value, grid_value_label, policy_labels
 from mrta.results import layout
-from mrta.stats import ci95
 from mrta_env import task_kinds
 from mrta_env.config import ConfigError, load_scenario
+from mrta_env.stats import ci95
 
 if TYPE_CHECKING:
     import pandas as pd

@@ -140,10 +140,11 @@ def curve(
     import csv
 
     from learning.curves import evaluate_checkpoints, plot_curve
-    from learning.episodes import EpisodeJob, ci95, on_time, run_episodes
+    from learning.episodes import EpisodeJob, on_time, run_episodes
     from learning.train import read_model_meta
     from mrta.app import parse_int_list, user_errors
     from mrta_env.files import check_output_path
+    from mrta_env.stats import ci95
 
     with user_errors():
         seed_list = parse_int_list(seeds, "--seeds", 0, 2**31 - 1)

@@ -1,4 +1,5 @@
-"""Statistics of results over seeds."""
+"""Statistics of episode metrics over seeds: the one 95% interval every report uses (the
+runner's summaries and figures, and the learning tools)."""
 
 from __future__ import annotations
 
