@@ -138,12 +138,13 @@ def curve(
     training return, and deadlines met against training minutes beside the baselines); the
     figures also go to a CSV beside the PNG."""
     import csv
+    import io
 
     from learning.curves import evaluate_checkpoints, plot_curve
     from learning.episodes import EpisodeJob, on_time, run_episodes
     from learning.train import read_model_meta
     from mrta.app import parse_int_list, user_errors
-    from mrta_env.files import check_output_path
+    from mrta_env.files import atomic_write_text, check_output_path
     from mrta_env.stats import ci95
 
     with user_errors():
@@ -175,10 +176,11 @@ def curve(
         plot_curve(run, png, evaluations=rows, references=refs,
                    title=f"{run.name}: held-out seeds {seeds}")  # fmt: skip
         table = png.with_suffix(".csv")
-        with open(table, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0]))
-            w.writeheader()
-            w.writerows(rows)
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+        atomic_write_text(table, buf.getvalue())
     for r in rows:
         out_console.print(
             f"step {r['step']:>10,}  {r['wall_s'] / 60:6.1f} min  deadline met "
