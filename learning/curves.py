@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from learning.episodes import EpisodeJob, on_time, run_episodes
-from learning.run_files import CHECKPOINTS, TB_DIR, read_model_meta
+from learning.run_files import CHECKPOINTS, CONFIG_FILE, MODEL_FILE, TB_DIR, read_model_meta
 from mrta_env.stats import ci95
 
 __all__ = ["returns", "checkpoints", "evaluate_checkpoints", "plot_curve", "RETURN_TAG"]
@@ -80,7 +80,7 @@ def _wall_at(curve: Sequence[Mapping[str, float]], step: float) -> float:
 def _final_step(out: Path, models: list[tuple[int, Path]]) -> int:
     import yaml
 
-    config = out / "config.yaml"
+    config = out / CONFIG_FILE
     if config.is_file():
         done = (yaml.safe_load(config.read_text()) or {}).get("num_timesteps")
         if isinstance(done, int):
@@ -103,7 +103,7 @@ def evaluate_checkpoints(
     ``on_time`` and ``tasks_finished``."""
     out = Path(out)
     models = checkpoints(folder if folder is not None else out / CHECKPOINTS)
-    final = out / "model.zip"
+    final = out / MODEL_FILE
     if include_final and final.is_file():
         step = _final_step(out, models)
         if not any(s == step for s, _ in models):

@@ -142,7 +142,7 @@ def curve(
 
     from learning.curves import evaluate_checkpoints, plot_curve
     from learning.episodes import EpisodeJob, on_time, run_episodes
-    from learning.train import read_model_meta
+    from learning.run_files import CHECKPOINTS, CURVE_FILE, MODEL_FILE, read_model_meta
     from mrta.app import parse_int_list, user_errors
     from mrta_env.files import atomic_write_text, check_output_path
     from mrta_env.stats import ci95
@@ -150,11 +150,11 @@ def curve(
     with user_errors():
         seed_list = parse_int_list(seeds, "--seeds", 0, 2**31 - 1)
         overrides = parse_sets(set_ or [])
-        if not (run / "model.zip").is_file() and not (checkpoints or run / "checkpoints").is_dir():
+        if not (run / MODEL_FILE).is_file() and not (checkpoints or run / CHECKPOINTS).is_dir():
             raise UsageFailure(
                 f"RUN {str(run)!r}: not a `mrta train` folder (no model.zip, no checkpoints/)"
             )
-        png = out if out is not None else run / "curve.png"
+        png = out if out is not None else run / CURVE_FILE
         check_output_path(png, "--out", kind="file", suffixes=(".png",))
         import baselines
 
