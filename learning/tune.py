@@ -349,6 +349,10 @@ def space(
             )
         if k in searched or (sp.writes_model and k in ("model", "interference")):
             raise TuneError(f"fixed parameter {k!r} is what space {sp.key} searches")
+    try:  # a value the policy refuses is refused here, before any episode runs
+        baselines.make(sp.policy, **{**sp.default_params, **fixed})
+    except (TypeError, ValueError) as exc:
+        raise TuneError(f"fixed parameters {fixed}: {exc}") from None
     build = sp.build
     return replace(
         sp,
@@ -723,13 +727,6 @@ def tune(
         raise TuneError(f"workers={workers}: must be >= 1")
     _pruner(pruner)
     sp = space(policy, space_name, bins, fixed)
-    if fixed:
-        import baselines
-
-        try:  # a bad value is refused before any episode runs
-            baselines.make(sp.policy, **dict(sp.default_params))
-        except (TypeError, ValueError) as exc:
-            raise TuneError(f"fixed parameters {dict(fixed)}: {exc}") from None
     overrides = dict(overrides or {})
     cfg = load_scenario(scenario, overrides)  # a bad scenario or override is refused here
     objective = objective or default_objective(scenario, overrides)
