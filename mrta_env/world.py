@@ -31,24 +31,18 @@ from mrta_env.kernel import Flag, Param, RobotFloat, RobotInt, Status, TaskFloat
 from mrta_env.papers import work_capacity
 from mrta_env.records import RobotRecord, TaskRecord, episode_metrics
 
-#: :func:`mrta_env.kernel.tick` compiled per argument signature (:func:`_compiled_tick`)
-_TICK_ENTRIES: dict[tuple, object] = {}
-
 
 def _compiled_tick(args: tuple) -> object:
     """:func:`mrta_env.kernel.tick` compiled for the types of ``args``, to be called without
     numba's dispatcher, which resolves the types of all 15 arguments on every call (about
     0.4 µs of the 11 µs a tick takes at 10 robots, ``mrta bench``). A world's arrays keep
-    their types for its whole life, so a world looks its entry up once."""
+    their types for its whole life, so a world looks its entry up once (numba keeps one
+    compiled version per signature, so every world of one process shares it)."""
     import numba
 
     if not hasattr(kn.tick, "compile"):  # NUMBA_DISABLE_JIT: the kernel runs as Python
         return kn.tick
-    sig = tuple(numba.typeof(a) for a in args)
-    fn = _TICK_ENTRIES.get(sig)
-    if fn is None:
-        fn = _TICK_ENTRIES[sig] = kn.tick.compile(sig)
-    return fn
+    return kn.tick.compile(tuple(numba.typeof(a) for a in args))
 
 
 __all__ = ["World"]
