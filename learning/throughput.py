@@ -65,8 +65,11 @@ def measure(
     before = raw_steps_per_s(scenario, mode, raw_steps, overrides)
     algo = "maskable_ppo" if mode == "task" else "ppo"
     with tempfile.TemporaryDirectory() as tmp:
+        # one checkpoint, at the end: a long run saves every few hundred thousand steps, and
+        # train()'s default (ten saves) would put that many in a few seconds of training
         res = train(scenario, mode=mode, algo=algo, timesteps=timesteps, out=tmp, envs=envs,
-                    overrides=overrides, hyperparams=hyperparams, progress=False)  # fmt: skip
+                    overrides=overrides, hyperparams=hyperparams, progress=False,
+                    checkpoint_every=timesteps)  # fmt: skip
     after = raw_steps_per_s(scenario, mode, raw_steps, overrides)
     raw = (before + after) / 2
     return {

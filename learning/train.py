@@ -251,6 +251,17 @@ def algo_class(algo: str):
     return PPO
 
 
+def policy_class(algo: str) -> Any:
+    """The network ``algo`` trains: SB3's ``"MlpPolicy"`` for ``ppo``, and for
+    ``maskable_ppo`` the same masked MLP with a cheaper rollout step
+    (:class:`learning.policies.MaskedMlpPolicy`)."""
+    if algo == "maskable_ppo":
+        from learning.policies import MaskedMlpPolicy
+
+        return MaskedMlpPolicy
+    return "MlpPolicy"
+
+
 def _check_args(mode: str, algo: str, timesteps: int, envs: int, seed: int) -> None:
     if mode not in MODES:
         raise ValueError(f"mode={mode!r}; allowed: {', '.join(MODES)}")
@@ -389,7 +400,7 @@ def train(
             model = Algo.load(ckpt, env=venv, device="cpu", tensorboard_log=str(out / TB_DIR))
         else:
             try:
-                model = Algo("MlpPolicy", venv, seed=seed, device="cpu", verbose=0,
+                model = Algo(policy_class(algo), venv, seed=seed, device="cpu", verbose=0,
                              tensorboard_log=str(out / TB_DIR), **hp)  # fmt: skip
             except TypeError as exc:
                 raise ValueError(f"hyperparams: {exc}") from None
