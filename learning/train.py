@@ -262,6 +262,19 @@ def policy_class(algo: str) -> Any:
     return "MlpPolicy"
 
 
+def _check_imitation(mode: str, teacher: str, episodes: int, epochs: int) -> None:
+    if mode != "task":
+        raise ValueError(f"imitate={teacher!r} needs mode='task' (a teacher picks tasks, not bids)")
+    for key, v in (("imitate_episodes", episodes), ("imitate_epochs", epochs)):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+            raise ValueError(f"{key}={v!r}: must be a whole number >= 1")
+    try:
+        name, params = baselines.parse_policy_spec(teacher)
+        baselines.make(name, **params)
+    except (ValueError, TypeError, KeyError) as exc:
+        raise ValueError(f"imitate={teacher!r}: {exc}") from None
+
+
 def _check_args(mode: str, algo: str, timesteps: int, envs: int, seed: int) -> None:
     if mode not in MODES:
         raise ValueError(f"mode={mode!r}; allowed: {', '.join(MODES)}")
@@ -306,6 +319,9 @@ def train(
     command: str | None = None,
     torch_threads: int = 1,
     keep_checkpoints: int = KEEP_CHECKPOINTS,
+    imitate: str | None = None,
+    imitate_episodes: int = 16,
+    imitate_epochs: int = 30,
 ) -> TrainResult:
     """Train a parameter-shared policy and write ``out`` (module docstring).
 
@@ -327,6 +343,11 @@ def train(
     :param torch_threads: torch's intra-op threads (the networks are small: one thread is
         fastest, and leaves the other cores to the env workers).
     :param keep_checkpoints: checkpoints kept (the newest); 0 keeps every one.
+    :param imitate: task mode: a policy spec (``guerrero_oliver:model=FILE,...``) the network
+        copies before PPO starts (:mod:`learning.imitation`); its episodes are played on the
+        training seeds ``seed, seed + 1, ...``, and the copy is saved as the step-0 checkpoint.
+    :param imitate_episodes: teacher episodes recorded for the copy.
+    :param imitate_epochs: passes of behaviour cloning over them.
     """
     _check_args(mode, algo, timesteps, envs, seed)
     if (
@@ -347,6 +368,8 @@ def train(
     hp.setdefault("batch_size", max(1, int(hp["n_steps"]) * envs * cfg.n_robots // 2))
     if mode == "bid":
         baselines.make("guerrero_oliver", **auction)  # bad auction parameters fail here
+    if imitate is not None:
+        _check_imitation(mode, imitate, imitate_episodes, imitate_epochs)
     out = Path(out)
     settings = {
         "scenario": scenario if isinstance(scenario, str) else copy.deepcopy(scenario),
@@ -358,6 +381,9 @@ def train(
         "auction": auction,
         "hyperparams": hp,
     }
+    if imitate is not None:  # recorded only when used: older runs resume unchanged
+        settings["imitate"] = {"teacher": imitate, "episodes": imitate_episodes,
+                               "epochs": imitate_epochs}  # fmt: skip
     settings = json.loads(json.dumps(settings, default=str))
     run_file = out / RUN_FILE
     ckpt = last_checkpoint(out)
@@ -404,9 +430,25 @@ def train(
                              tensorboard_log=str(out / TB_DIR), **hp)  # fmt: skip
             except TypeError as exc:
                 raise ValueError(f"hyperparams: {exc}") from None
+        imitation = None
+        if imitate is not None and not resume:
+            from learning.imitation import collect, pretrain
+
+            t_im = time.perf_counter()
+            demos = collect(env_fn, imitate, [seed + i for i in range(imitate_episodes)],
+                            gamma=float(model.gamma), progress=progress)  # fmt: skip
+            imitation = {**settings["imitate"], "decisions": len(demos),
+                         "teacher_on_time": round(demos.teacher_on_time, 2),
+                         **{k: round(v, 4) for k, v in pretrain(
+                             model.policy, demos, epochs=imitate_epochs, seed=seed,
+                             progress=progress).items()}}  # fmt: skip
+            imitation["wall_time_s"] = round(time.perf_counter() - t_im, 1)
         # the model could be built: only now is anything written
         out.mkdir(parents=True, exist_ok=True)
         atomic_write_text(run_file, yaml.safe_dump(settings, sort_keys=False))
+        if imitation is not None:  # the copy before any PPO update: the curve's first point
+            (out / CHECKPOINTS).mkdir(exist_ok=True)
+            _save(model, out / CHECKPOINTS / f"step_{0:012d}.zip", meta)
         start_steps = model.num_timesteps
         every = checkpoint_every or max(1, timesteps // 10)
         cbs = [_checkpoint_callback(out / CHECKPOINTS, every, meta, int(keep_checkpoints)),
@@ -432,6 +474,7 @@ def train(
         "timesteps": timesteps,
         "num_timesteps": int(model.num_timesteps),
         "resumed_from": str(ckpt) if resume else None,
+        **({"imitation": imitation} if imitate is not None and not resume else {}),
         "shape": shape,
         "wall_time_s": round(wall, 3),
         "env_steps_per_s": round(steps_per_s, 2) if steps_per_s == steps_per_s else None,

@@ -52,6 +52,17 @@ def train(
     keep_checkpoints: Annotated[
         int, typer.Option(help="Checkpoints kept, the newest (0: all, for `mrta curve`).", min=0)
     ] = 3,
+    imitate: Annotated[
+        str | None,
+        typer.Option(
+            help="Task mode: a policy spec the network copies before PPO (behaviour cloning), "
+            "e.g. guerrero_oliver:model=FILE."
+        ),
+    ] = None,
+    imitate_episodes: Annotated[
+        int, typer.Option(help="Teacher episodes (training seeds) to copy.", min=1)
+    ] = 16,
+    imitate_epochs: Annotated[int, typer.Option(help="Behaviour-cloning epochs.", min=1)] = 30,
     eval_seeds: Annotated[
         int, typer.Option(help="Held-out evaluation episodes per policy (0: none).", min=0)
     ] = 10,
@@ -76,7 +87,9 @@ def train(
             envs=envs, overrides=parse_sets(set_ or []), resume=resume,
             auction=parse_params(auction or [], "--auction"),
             hyperparams=parse_params(hp or [], "--hp"), checkpoint_every=checkpoint_every,
-            keep_checkpoints=keep_checkpoints, progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
+            keep_checkpoints=keep_checkpoints, imitate=imitate,
+            imitate_episodes=imitate_episodes, imitate_epochs=imitate_epochs,
+            progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
         )  # fmt: skip
     except (ConfigError, UsageFailure, ValueError, TypeError) as exc:
         fail(str(exc))
