@@ -72,11 +72,12 @@ def collect(
             raise ValueError("imitation needs the task-choice env (mode='task')")
         obs, _ = env.reset(seed=int(seed))
         policy.reset(env.base)
+        size = env.observation_space(env.possible_agents[0]).shape[0]
         steps_obs, steps_rew = [], []
         while env.agents:
             masks = env.action_masks()
             acts = policy.act(env.base)
-            row_obs = np.zeros((env.n, env._obs_space.shape[0]), np.float32)
+            row_obs = np.zeros((env.n, size), np.float32)
             for a, o in obs.items():
                 i = env.agent_index[a]
                 row_obs[i] = o
