@@ -33,13 +33,14 @@ _STEP = re.compile(r"step_(\d+)\.zip$")
 
 
 def returns(out: str | Path, tag: str = RETURN_TAG) -> list[dict[str, float]]:
-    """``[{"step", "wall_s", "value"}]`` of ``tag`` over every TensorBoard log of the run,
-    by agent step. ``wall_s`` counts training time only: each log (a resumed run writes a new
-    one) continues the clock where the previous one stopped."""
+    """``[{"step", "wall_s", "value"}]`` of ``tag`` over every TensorBoard event file of the
+    run, by agent step. ``wall_s`` counts training time only: each file (a resumed run writes
+    a new one, in the same folder or a new one) continues the clock where the previous one
+    stopped, so the time between a stop and its resume is not counted."""
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
     logs = []
-    for log in (Path(out) / TB_DIR).glob("*"):
+    for log in (Path(out) / TB_DIR).glob("*/events.out.tfevents.*"):
         acc = EventAccumulator(str(log), size_guidance={"scalars": 0})
         acc.Reload()
         if tag in acc.Tags().get("scalars", []):

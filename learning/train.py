@@ -21,7 +21,9 @@ One network acts for every robot (each robot is one slot of the vector env, see
     auction's parameters stored inside (``mrta.json``): the ``learned`` policy reads them.
 ``config.yaml``
     The exact command, the scenario (name and every resolved value), seed, settings, package
-    versions, wall time and throughput.
+    versions, wall time and throughput. A resumed run also lists the earlier segments that
+    finished (``earlier_segments``: command, steps, wall time, throughput, imitation) and the
+    training time of all of them (``total_wall_time_s``).
 ``curve.png``
     The training return against agent steps (:func:`learning.curves.plot_curve`; ``mrta curve
     DIR`` adds the checkpoints' held-out performance).
@@ -464,6 +466,7 @@ def train(
         venv.close()
     done = model.num_timesteps - start_steps
     steps_per_s = done / n_agents / wall if wall > 0 and done else float("nan")
+    earlier = _earlier_segments(out / CONFIG_FILE) if resume else []
     model_path = out / MODEL_FILE
     _save(model, model_path, meta)
     config = {
@@ -474,6 +477,8 @@ def train(
         "timesteps": timesteps,
         "num_timesteps": int(model.num_timesteps),
         "resumed_from": str(ckpt) if resume else None,
+        "earlier_segments": earlier,
+        "total_wall_time_s": round(wall + sum(e.get("wall_time_s") or 0 for e in earlier), 3),
         **({"imitation": imitation} if imitate is not None and not resume else {}),
         "shape": shape,
         "wall_time_s": round(wall, 3),
@@ -490,6 +495,24 @@ def train(
     except ImportError:  # matplotlib or tensorboard missing: the model is written all the same
         pass
     return TrainResult(out, model_path, int(model.num_timesteps), steps_per_s, wall, config, model)
+
+
+#: what a resumed run's config.yaml keeps of each earlier segment of the run
+SEGMENT_KEYS = ("command", "num_timesteps", "resumed_from", "wall_time_s", "env_steps_per_s",
+                "imitation")  # fmt: skip
+
+
+def _earlier_segments(config_file: Path) -> list[dict[str, Any]]:
+    """The segments before this one: those the last config.yaml lists, then that run itself
+    (nothing if the run never finished a segment)."""
+    try:
+        before = yaml.safe_load(config_file.read_text())
+    except (OSError, yaml.YAMLError):
+        return []
+    if not isinstance(before, dict):
+        return []
+    own = {k: before[k] for k in SEGMENT_KEYS if k in before}
+    return [*(before.get("earlier_segments") or []), own]
 
 
 def _python_call(settings: dict[str, Any], timesteps: int, out: Path, resume: bool) -> str:
