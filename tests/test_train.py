@@ -139,6 +139,14 @@ def test_a_resumed_run_continues_from_its_checkpoint(tiny, tmp_path, entry_point
     for k, v in first.model.policy.state_dict().items():
         assert torch.equal(cap.weights[k], v), k
     assert second.num_timesteps >= 768 and second.config["resumed_from"] == str(ckpt)
+    # config.yaml keeps the earlier segment: its command, steps and wall time
+    (seg,) = second.config["earlier_segments"]
+    assert seg["command"] == first.config["command"]
+    assert seg["num_timesteps"] == first.num_timesteps and seg["resumed_from"] is None
+    assert second.config["total_wall_time_s"] == pytest.approx(
+        first.wall_time_s + second.wall_time_s, abs=0.01
+    )
+    assert first.config["earlier_segments"] == []
     assert last_checkpoint(out).name == f"step_{second.num_timesteps:012d}.zip"
     # the curve goes on in the same TensorBoard folder, the checkpoints are pruned
     assert len(list((out / "checkpoints").glob("step_*.zip"))) <= 3
@@ -297,14 +305,15 @@ def test_training_curve_and_checkpoint_evaluation(trained, tiny, tmp_path, entry
     assert bad.exit_code == 2 and "nope" in bad.output
 
 
-@pytest.mark.parametrize("mode", ["task", "bid"])
-def test_shipped_models_play_the_deadline_preset(mode):
+@pytest.mark.parametrize("name", ["task", "task_scratch", "bid"])
+def test_shipped_models_play_the_deadline_preset(name):
     from pathlib import Path
 
     from baselines.rollout import run_episode
     from learning.learned import LearnedPolicy
 
-    path = Path(__file__).parent.parent / "learning" / "models" / f"deadline_{mode}.zip"
+    mode = name.split("_")[0]
+    path = Path(__file__).parent.parent / "learning" / "models" / f"deadline_{name}.zip"
     policy = LearnedPolicy(path=str(path))
     meta = read_model_meta(path)
     assert meta["scenario"] == "deadline" and meta["shape"]["mode"] == mode
@@ -314,4 +323,21 @@ def test_shipped_models_play_the_deadline_preset(mode):
     assert m["tasks_finished"] >= 1  # it plays and delivers; its figures are in docs/learning.md
     # the files that document it sit beside it
     for suffix in (".config.yaml", ".eval.md", ".curve.png"):
-        assert (path.parent / f"deadline_{mode}{suffix}").is_file(), suffix
+        assert (path.parent / f"deadline_{name}{suffix}").is_file(), suffix
+
+
+def test_returns_do_not_count_the_time_between_a_stop_and_its_resume(tmp_path):
+    from torch.utils.tensorboard import SummaryWriter
+
+    from learning.curves import RETURN_TAG, returns
+
+    log = tmp_path / "tb" / "task_maskable_ppo_1"  # SB3 reuses the folder when resuming
+    for start, steps in ((1000.0, (100, 200)), (5000.0, (300, 400))):  # an hour's pause
+        w = SummaryWriter(str(log))
+        for i, s in enumerate(steps):
+            w.add_scalar(RETURN_TAG, float(s), s, walltime=start + 10.0 * i)
+        w.close()
+    assert len(list(log.glob("events.out.tfevents.*"))) == 2
+    curve = returns(tmp_path)
+    assert [r["step"] for r in curve] == [100, 200, 300, 400]
+    assert [r["wall_s"] for r in curve] == [0.0, 10.0, 10.0, 20.0]

@@ -1,6 +1,7 @@
 name: learning_deadline
 description: >
-  The shipped learned policies (learning/models/deadline_task.zip, deadline_bid.zip; trained at
+  The shipped learned policies (learning/models/deadline_task.zip, imitation of the tuned
+  auction then PPO; deadline_task_scratch.zip, PPO from scratch; deadline_bid.zip; all trained at
   DL 900) against every transport baseline, default and tuned (learning/models/tuned/, tuned at
   DL 900 on seeds 0-7), and the rollout planner on the best tuned auction; DL 900 and 1200, 16
   held-out seeds no training or tuning run used. Run from the repository root:
@@ -10,6 +11,8 @@ grid:
   tasks.deadline: [900, 1200]
 policies:
   - {name: learned, path: learning/models/deadline_task.zip}
+  - {name: learned, path: learning/models/deadline_task.zip, deterministic: false}
+  - {name: learned, path: learning/models/deadline_task_scratch.zip}
   - {name: learned, path: learning/models/deadline_bid.zip}
   - {name: guerrero_oliver, interference: polynomial}
   - {name: guerrero_oliver, interference: polynomial, model: learning/models/tuned/guerrero_oliver_full.model.yaml}

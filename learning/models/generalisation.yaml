@@ -11,6 +11,8 @@ grid:
   tasks.deadline: [900, 1200, 1500]
 policies:
   - {name: learned, path: learning/models/deadline_task.zip, any_team_size: true}
+  - {name: learned, path: learning/models/deadline_task.zip, any_team_size: true, deterministic: false}
+  - {name: learned, path: learning/models/deadline_task_scratch.zip, any_team_size: true}
   - {name: learned, path: learning/models/deadline_bid.zip, any_team_size: true}
   - {name: guerrero_oliver, interference: polynomial, deadline_mode: remaining, model: learning/models/tuned/guerrero_oliver_remaining.model.yaml}
   - {name: threshold_priority, threshold: 5.098877131553441, aggregation_wait: 827}
