@@ -129,3 +129,16 @@ def test_mrta_train_imitate_bad_spec_exits_2(tiny, tmp_path):
                                    "64", "--out", str(tmp_path / "r"), "--eval-seeds", "0"])  # fmt: skip
     assert res.exit_code == 2
     assert "no_such_policy" in res.output
+
+
+def test_mrta_train_imitate_end_to_end(tiny, tmp_path):
+    out = tmp_path / "r"
+    res = CliRunner().invoke(app, ["train", tiny, "--imitate", TEACHER, "--imitate-episodes", "2",
+                                   "--timesteps", "192", "--hp", "n_steps=64", "--hp",
+                                   "batch_size=96", "--keep-checkpoints", "0", "--out", str(out),
+                                   "--eval-seeds", "0", "--no-progress"])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    assert f"imitation of {TEACHER}" in res.output
+    assert (out / CHECKPOINTS / f"step_{0:012d}.zip").is_file()
+    config = yaml.safe_load((out / "config.yaml").read_text())
+    assert config["imitation"]["episodes"] == 2 and "--imitate" in config["command"]

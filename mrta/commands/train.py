@@ -93,6 +93,13 @@ def train(
         )  # fmt: skip
     except (ConfigError, UsageFailure, ValueError, TypeError) as exc:
         fail(str(exc))
+    im = result.config.get("imitation")
+    if im:
+        out_console.print(
+            f"imitation of {im['teacher']}: {im['decisions']} decisions from {im['episodes']} "
+            f"episodes, agreement {im['agreement']:.3f}, {im['wall_time_s']:.0f} s",
+            highlight=False,
+        )
     out_console.print(
         f"wrote {result.model_path} ({result.num_timesteps} agent steps, "
         f"{result.env_steps_per_s:.0f} env steps/s) and {out_dir / 'config.yaml'}",
