@@ -141,4 +141,4 @@ def test_mrta_train_imitate_end_to_end(tiny, tmp_path):
     assert f"imitation of {TEACHER}" in res.output
     assert (out / CHECKPOINTS / f"step_{0:012d}.zip").is_file()
     config = yaml.safe_load((out / "config.yaml").read_text())
-    assert config["imitation"]["episodes"] == 2 and "--imitate" in config["command"]
+    assert config["imitation"]["episodes"] == 2 and config["imitation"]["teacher"] == TEACHER
