@@ -13,10 +13,18 @@ runs at any team size: for generalisation studies).
   :func:`learning.task_env.decision_masks`; a robot at work keeps its task);
 * bid mode: the model outputs every robot's bids and ``guerrero_oliver``'s auction (with the
   auction parameters the model was trained with) forms the coalitions.
+
+``deterministic=true`` (the default) plays each robot's most likely action;
+``deterministic=false`` samples from the network's distribution, from a random stream per
+(``seed``, episode seed) as ``random`` does: an episode repeats exactly, and torch's global
+random state is left as it was.
 """
 
 from __future__ import annotations
 
+import contextlib
+import random
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -30,11 +38,29 @@ from mrta_env.actions import KEEP, n_actions
 __all__ = ["LearnedPolicy"]
 
 
+@contextlib.contextmanager
+def _global_streams_kept() -> Iterator[None]:
+    """Restore the global random states of ``random``, numpy and torch on exit."""
+    import torch
+
+    py, np_state = random.getstate(), np.random.get_state()
+    with torch.random.fork_rng(devices=[]):
+        try:
+            yield
+        finally:
+            random.setstate(py)
+            np.random.set_state(np_state)
+
+
 class LearnedPolicy(Policy):
     """A saved model as a policy; see the module docstring."""
 
     def __init__(
-        self, path: str | None = None, deterministic: bool = True, any_team_size: bool = False
+        self,
+        path: str | None = None,
+        deterministic: bool = True,
+        any_team_size: bool = False,
+        seed: int = 0,
     ):
         if path is None:
             raise ValueError(
@@ -45,6 +71,10 @@ class LearnedPolicy(Policy):
         self.mode = self.meta["shape"]["mode"]
         self.deterministic = bool(deterministic)
         self.any_team_size = bool(any_team_size)
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+            raise ValueError(f"seed={seed!r}: must be a whole number >= 0")
+        self.seed = int(seed)
+        self._rng = np.random.default_rng(self.seed)
         self._model = None
         self.auction = None
 
@@ -53,8 +83,9 @@ class LearnedPolicy(Policy):
             import torch
 
             torch.set_num_threads(1)
-            try:
-                self._model = algo_class(self.meta["algo"]).load(self.path, device="cpu")
+            try:  # SB3's load re-seeds random, numpy and torch: keep the caller's streams
+                with _global_streams_kept():
+                    self._model = algo_class(self.meta["algo"]).load(self.path, device="cpu")
             except Exception as exc:
                 raise ValueError(
                     f"path={str(self.path)!r}: the model cannot be loaded: {exc}"
@@ -78,9 +109,21 @@ class LearnedPolicy(Policy):
     def reset(self, env: Any) -> None:
         check_shape(self.meta, self._shape(env), self.path, self.any_team_size)
         self._load()
+        # a stream per (policy seed, episode seed): episodes differ, reruns repeat
+        episode = getattr(env.unwrapped, "_np_random_seed", None)
+        self._rng = np.random.default_rng([self.seed, 0 if episode is None else int(episode)])
         if self.mode == "bid":
             self.auction = baselines.make("guerrero_oliver", **self.meta["auction"])
             self.auction.reset(env)
+
+    def _predict(self, model: Any, x: np.ndarray, **kw: Any) -> Any:
+        if self.deterministic:
+            return model.predict(x, deterministic=True, **kw)
+        import torch
+
+        with torch.random.fork_rng(devices=[]):  # sample from our stream, restore torch's
+            torch.manual_seed(int(self._rng.integers(2**63 - 1)))
+            return model.predict(x, deterministic=False, **kw)
 
     def _rows(self, env: Any) -> tuple[np.ndarray, np.ndarray]:
         """The base env's observations ``(n, D)`` and masks ``(n, K + 2)`` of every robot."""
@@ -108,16 +151,16 @@ class LearnedPolicy(Policy):
             from learning.bid_env import bid_observations
 
             x = bid_observations(rows, self.auction, snap)
-            bids, _ = model.predict(x, deterministic=self.deterministic)
+            bids, _ = self._predict(model, x)
             return self.auction.act(env, bids=np.clip(np.asarray(bids, float), -1.0, 1.0))
         from learning.task_env import decision_masks
 
         allowed = decision_masks(masks, snap)
         x = np.concatenate([rows, masks.astype(np.float32)], axis=1)
         if self.meta["algo"] == "maskable_ppo":
-            acts, _ = model.predict(x, deterministic=self.deterministic, action_masks=allowed)
+            acts, _ = self._predict(model, x, action_masks=allowed)
         else:
-            acts, _ = model.predict(x, deterministic=self.deterministic)
+            acts, _ = self._predict(model, x)
         out = {}
         for a in env.agents:
             i = base.agent_index[a]

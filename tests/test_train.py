@@ -341,3 +341,25 @@ def test_returns_do_not_count_the_time_between_a_stop_and_its_resume(tmp_path):
     curve = returns(tmp_path)
     assert [r["step"] for r in curve] == [100, 200, 300, 400]
     assert [r["wall_s"] for r in curve] == [0.0, 10.0, 10.0, 20.0]
+
+
+def test_sampling_repeats_per_episode_and_leaves_torch_alone(trained, tiny):
+    from baselines.rollout import run_episode
+    from learning.learned import LearnedPolicy
+
+    def play(seed, policy_seed):
+        pol = LearnedPolicy(path=str(trained.model_path), deterministic=False, seed=policy_seed)
+        return run_episode(tiny, pol, seed)
+
+    torch.manual_seed(123)
+    np.random.seed(123)
+    state, np_state = torch.get_rng_state(), np.random.get_state()
+    first = [play(s, 0) for s in HELD_OUT[:3]]
+    # loading and sampling leave the global streams as they were (SB3's load re-seeds them)
+    assert torch.equal(torch.get_rng_state(), state)
+    assert np.array_equal(np.random.get_state()[1], np_state[1])
+    assert [play(s, 0) for s in HELD_OUT[:3]] == first  # an episode repeats exactly
+    other = [play(s, 7) for s in HELD_OUT[:3]]
+    assert other != first  # another policy seed samples other actions
+    with pytest.raises(ValueError, match="seed=-1"):
+        LearnedPolicy(path=str(trained.model_path), seed=-1)
