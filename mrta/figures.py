@@ -54,6 +54,10 @@ from mrta_env.stats import ci95
 if TYPE_CHECKING:
     import pandas as pd
 
+_COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+           "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"]  # fmt: skip
+_MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<", ">", "*"]
+
 __all__ = ["make_figures", "FIGURES", "STYLE", "PAPER1_DISTANCES"]
 
 #: one look for every figure
@@ -79,19 +83,10 @@ STYLE: dict[str, Any] = {
     "xtick.labelsize": 8,
     "ytick.labelsize": 8,
     "axes.prop_cycle": cycler(
-        color=[
-            "#1f77b4",
-            "#d62728",
-            "#2ca02c",
-            "#ff7f0e",
-            "#9467bd",
-            "#8c564b",
-            "#e377c2",
-            "#17becf",
-            "#7f7f7f",
-            "#bcbd22",
-        ],
-        marker=["o", "s", "^", "D", "v", "P", "X", "<", ">", "*"],
+        # ten colours; past the tenth series the markers shift by one per round, so no two of
+        # the first 100 series share both colour and marker
+        color=[_COLORS[i % 10] for i in range(100)],
+        marker=[_MARKERS[(i + i // 10) % 10] for i in range(100)],
     ),
 }
 
