@@ -11,6 +11,27 @@ import pytest  # noqa: E402
 #: small overrides that keep every preset's episodes short in the default suite
 SHORT = {"world.ticks": 2000}
 
+#: 3 robots, 3 objects, one of priority 5 worth an on-time bonus of 100: the choice of task
+#: matters (random: ~0.25 of deadlines met), and episodes are ~50 decisions long
+TINY_TRAINING = {
+    "name": "tiny",
+    "description": "3 robots, 3 objects (one of priority 5), small arena, short episodes.",
+    "world": {"arena": [240, 160], "ticks": 1500, "depot": {"position": [220, 80], "radius": 10}},
+    "robots": [{"count": 3, "load_capacity": 2, "speed": 3}],
+    "tasks": {"count": 3, "weight": 6, "deadline": 150, "priority": [1, 1, 5]},
+    "env": {"reward": {"weight": 1.0, "on_time_bonus": 20.0}},
+}
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    """The training tests' tiny scenario (:data:`TINY_TRAINING`) as a YAML file."""
+    import yaml
+
+    path = tmp_path_factory.mktemp("scenario") / "tiny.yaml"
+    path.write_text(yaml.safe_dump(TINY_TRAINING))
+    return str(path)
+
 
 def pytest_addoption(parser):
     parser.addoption("--runslow", action="store_true", default=False, help="run slow tests")

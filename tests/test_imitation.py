@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 import torch
 import yaml
-from test_train import TINY
 from typer.testing import CliRunner
 
 import baselines
@@ -24,13 +23,6 @@ from mrta_env.actions import KEEP
 TEACHER = "greedy_nearest"  # a function of the observation: a network can copy it closely
 TRAIN_SEEDS = list(range(8))
 HELD_OUT = [EVAL_SEED_BASE + i for i in range(10)]
-
-
-@pytest.fixture(scope="module")
-def tiny(tmp_path_factory):
-    path = tmp_path_factory.mktemp("scenario") / "tiny.yaml"
-    path.write_text(yaml.safe_dump(TINY))
-    return str(path)
 
 
 @pytest.fixture(scope="module")

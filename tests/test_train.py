@@ -20,16 +20,6 @@ import mrta_env
 from learning.train import EVAL_SEED_BASE, last_checkpoint, read_model_meta, train
 from mrta.cli import app
 
-#: 3 robots, 3 objects, one of priority 5 worth an on-time bonus of 100: the choice of task
-#: matters (random: ~0.25 of deadlines met), and episodes are ~50 decisions long
-TINY = {
-    "name": "tiny",
-    "description": "3 robots, 3 objects (one of priority 5), small arena, short episodes.",
-    "world": {"arena": [240, 160], "ticks": 1500, "depot": {"position": [220, 80], "radius": 10}},
-    "robots": [{"count": 3, "load_capacity": 2, "speed": 3}],
-    "tasks": {"count": 3, "weight": 6, "deadline": 150, "priority": [1, 1, 5]},
-    "env": {"reward": {"weight": 1.0, "on_time_bonus": 20.0}},
-}
 #: the settings the margin below was checked with (training seeds 0-3)
 HP = {"n_steps": 64, "batch_size": 96, "n_epochs": 10, "learning_rate": 1e-3}
 HELD_OUT = [EVAL_SEED_BASE + i for i in range(10)]
@@ -42,13 +32,6 @@ def entry_points(tmp_path_factory):
         baselines.load_plugins(refresh=True)
         yield
     baselines.load_plugins(refresh=True)
-
-
-@pytest.fixture(scope="module")
-def tiny(tmp_path_factory):
-    path = tmp_path_factory.mktemp("scenario") / "tiny.yaml"
-    path.write_text(yaml.safe_dump(TINY))
-    return str(path)
 
 
 @pytest.fixture(scope="module")
