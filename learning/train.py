@@ -215,9 +215,10 @@ def _checkpoint_callback(folder: Path, every: int, meta: dict[str, Any], keep: i
 @contextlib.contextmanager
 def _no_distribution_checks() -> Iterator[None]:
     """torch's argument checks of its distributions off while training, the previous setting
-    restored after: the policy builds its action distribution three times per step and the
-    checks (a debugging aid, on by default) cost about 5% of a task-mode training step; a
-    non-finite output still fails, in the sampling."""
+    restored after: SB3 builds a distribution for every rollout step (bid mode) and every
+    minibatch (both modes), and the checks (a debugging aid, on by default) cost about 5% of
+    a task-mode training step before its rollout step stopped building them; a non-finite
+    output still fails, in the sampling."""
     import torch
 
     before = torch.distributions.Distribution._validate_args
@@ -479,7 +480,7 @@ def train(
         "resumed_from": str(ckpt) if resume else None,
         "earlier_segments": earlier,
         "total_wall_time_s": round(wall + sum(e.get("wall_time_s") or 0 for e in earlier), 3),
-        **({"imitation": imitation} if imitate is not None and not resume else {}),
+        **({"imitation": imitation} if imitation is not None else {}),
         "shape": shape,
         "wall_time_s": round(wall, 3),
         "env_steps_per_s": round(steps_per_s, 2) if steps_per_s == steps_per_s else None,
