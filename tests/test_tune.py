@@ -106,10 +106,50 @@ def test_other_baselines_have_spaces_and_bad_names_are_refused():
         init = sp.initial()
         built = sp.build(init, None)
         baselines.make(policy, **built)  # the defaults are valid policy parameters
-    with pytest.raises(TuneError, match="tunable: bertsekas, guerrero_oliver"):
+    with pytest.raises(TuneError, match="tunable: bertsekas, ccf, cfla, cts, edf, guerrero_oliver"):
         space("random")
     with pytest.raises(TuneError, match="no search space 'guerrero_oliver:cubic'"):
         space("guerrero_oliver", "cubic")
+
+
+@pytest.mark.parametrize("solver", ["edf", "cfla", "ccf", "cts"])
+def test_cfstp_solvers_have_an_eq2_and_a_model_space(solver, tmp_path):
+    own = {"slack", "serve_late"} | ({"improved"} if solver == "cfla" else set())
+    eq2 = space(solver)  # the first space: the coalition value of eq. 2
+    assert eq2.name == "eq2" and {p.name for p in eq2.params} == own
+    init = eq2.initial()  # the policy's defaults
+    assert init["slack"] == 0.0 and init["serve_late"] is True
+    assert init.get("improved", False) is False
+    assert eq2.build(init, tmp_path) == init and dict(eq2.default_params) == {}
+    baselines.make(solver, **eq2.build(init, tmp_path))
+    model = space(solver, "model")
+    names = {p.name for p in model.params}
+    assert names == own | {f"{c}_{i}" for c in ("alpha", "beta", "gamma") for i in range(3)}
+    built = model.build(model.initial(), tmp_path)
+    assert built["value"] == "model" and built["interference"] == "polynomial"
+    policy = baselines.make(solver, **built)  # reads the model file the space wrote
+    a, b, g = policy.capacity.model.polynomial.at(_bin_distances(3)[1])
+    assert (a, b, g) == pytest.approx(
+        tuple(model.initial()[f"{c}_1"] for c in ("alpha", "beta", "gamma"))
+    )
+    assert dict(model.default_params) == {"value": "model"}
+
+
+def test_a_cfstp_study_records_its_choices_and_model(tmp_path):
+    out = tmp_path / "cfla"
+    tune(
+        "cfla", "model", "deadline", TINY, train_seeds=[0], heldout_seeds=[5], trials=2,
+        out=out, pruner="none", progress=False,
+    )  # fmt: skip
+    written = yaml.safe_load((out / RESULT_FILE).read_text())
+    assert isinstance(written["values"]["serve_late"], bool)
+    assert isinstance(written["values"]["improved"], bool)
+    assert written["params"]["model"] == str(out / MODEL_FILE)
+    name, params = baselines.parse_policy_spec(written["spec"])
+    assert name == "cfla" and params["value"] == "model"
+    policy = baselines.make(name, **params)
+    episode = run_episode("deadline", policy, 5, overrides=TINY)
+    assert episode["on_time"] == written["heldout"]["tuned"]["on_time"]["mean"]
 
 
 def test_fixed_parameters_are_held_in_every_trial_and_in_the_default(tmp_path):

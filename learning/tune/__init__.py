@@ -17,6 +17,8 @@ parameters (for ``guerrero_oliver`` they become an interference model file,
 | ``threshold_priority`` | ``main`` | TH (paper 2, eq. 1), aggregation wait                     |
 | ``response_threshold`` | ``main`` | θ and the steepness n of T_θ(s) = sⁿ / (sⁿ + θⁿ)          |
 | ``bertsekas``        | ``main`` | ε of the forward auction (log scale)                         |
+| ``edf``, ``cfla``, ``ccf``, ``cts`` | ``eq2`` (default) | the deadline slack (0-300 ticks), ``serve_late`` (``cfla``: also ``improved``); the coalition value of eq. 2 |
+| ``edf``, ``cfla``, ``ccf``, ``cts`` | ``model`` | the same, with ``value=model``: α, β, γ of I(N) (paper 1, eq. 4) at 3 distances, as ``guerrero_oliver``'s ``bins`` |
 
 Every space starts the study with its default parameters (``guerrero_oliver``: the model fitted
 on this world, :data:`baselines.guerrero_oliver.DEFAULT_MODEL_PATH`), so the best trial is never

@@ -18,7 +18,7 @@ from learning.episodes import EpisodeJob, run_episodes
 from learning.studies import run_workers
 from learning.tune.errors import TuneError
 from learning.tune.objective import Objective, check_seeds, default_objective, reported
-from learning.tune.spaces import MODEL_FILE, bins_model, power_model, space
+from learning.tune.spaces import MODEL_FILE, space
 from learning.tune.study import (
     SAMPLER_SEED_MAX,
     Settings,
@@ -172,7 +172,7 @@ def _finish(st, sp, best, heldout, out: Path, workers: int, command, progress) -
             "objective": st.objective.describe(),
             "scenario": st.attrs()["scenario"],
             "overrides": st.attrs()["overrides"],
-            "values": {k: float(v) for k, v in values.items()},
+            "values": {k: v if isinstance(v, bool | str) else float(v) for k, v in values.items()},
         }
     }
     with tempfile.TemporaryDirectory(prefix="mrta-tune-") as folder:
@@ -208,12 +208,8 @@ def _finish(st, sp, best, heldout, out: Path, workers: int, command, progress) -
         from baselines.interference_model import save_model
 
         model_path = out / MODEL_FILE
-        model = (
-            bins_model(values, st.bins, source)
-            if sp.name == "bins"
-            else power_model(values, source)
-        )
-        save_model(model, model_path)
+        assert sp.model is not None, f"space {sp.key} writes a model but names no builder"
+        save_model(sp.model(values, source), model_path)
         policy_params["model"] = str(model_path)
     spec = sp.policy + ":" + ",".join(f"{k}={v}" for k, v in policy_params.items())
     result = {

@@ -30,15 +30,19 @@ MODEL_FILE = "model.yaml"
 
 @dataclass(frozen=True)
 class Param:
-    """One sampled parameter: a float (``log`` scale optional) or an integer in [low, high]."""
+    """One sampled parameter: a float (``log`` scale optional) or an integer in [low, high], or
+    one of ``choices`` (``low``/``high`` unused)."""
 
     name: str
     low: float
     high: float
     log: bool = False
     integer: bool = False
+    choices: tuple[bool | str, ...] | None = None
 
-    def suggest(self, trial: Any) -> float | int:
+    def suggest(self, trial: Any) -> float | int | bool | str:
+        if self.choices is not None:
+            return trial.suggest_categorical(self.name, list(self.choices))
         if self.integer:
             return trial.suggest_int(self.name, int(self.low), int(self.high), log=self.log)
         return trial.suggest_float(self.name, self.low, self.high, log=self.log)
@@ -61,6 +65,9 @@ class SearchSpace:
     default_params: Mapping[str, Any] = field(default_factory=dict)
     """The policy parameters the tuned result is compared with on held-out seeds."""
     writes_model: bool = False
+    model: Callable[[Mapping[str, Any], dict], Any] | None = None
+    """With ``writes_model``: ``model(values, source)``, the interference model the sampled
+    values stand for (written as ``OUT/model.yaml`` with its provenance in ``source``)."""
 
     @property
     def key(self) -> str:
@@ -164,6 +171,7 @@ def _guerrero_bins(bins: int) -> SearchSpace:
         initial=initial,
         default_params={"interference": "polynomial"},
         writes_model=True,
+        model=lambda v, source: bins_model(v, bins, source),
     )
 
 
@@ -203,6 +211,7 @@ def _guerrero_power() -> SearchSpace:
         initial=initial,
         default_params={"interference": "polynomial"},
         writes_model=True,
+        model=power_model,
     )
 
 
@@ -217,16 +226,73 @@ def _plain_space(
     def build(values: Mapping[str, float], folder: Path) -> dict[str, Any]:
         return {**fixed, **{k: v for k, v in values.items()}}
 
-    def initial() -> dict[str, float]:
-        out = {}
-        for p in params:
-            v = defaults[p.name]
-            out[p.name] = float(np.clip(v, p.low, p.high)) if v is not None else p.low
-            if p.integer:
-                out[p.name] = int(out[p.name])
-        return out
+    def initial() -> dict[str, Any]:
+        return _initial_values(params, defaults)
 
     return SearchSpace(policy, "main", params, build, initial, default_params=fixed)
+
+
+def _initial_values(params: Sequence[Param], defaults: Mapping[str, Any]) -> dict[str, Any]:
+    """The policy's default value of each parameter (clipped into its range)."""
+    out: dict[str, Any] = {}
+    for p in params:
+        v = defaults[p.name]
+        if p.choices is not None:
+            out[p.name] = v
+            continue
+        out[p.name] = float(np.clip(v, p.low, p.high)) if v is not None else p.low
+        if p.integer:
+            out[p.name] = int(out[p.name])
+    return out
+
+
+#: the deadline slack the CFSTP solvers' spaces search (ticks)
+SLACK_RANGE = (0.0, 300.0)
+#: distances of the CFSTP solvers' ``model`` space (as ``guerrero_oliver``'s default ``bins``)
+CFSTP_BINS = 3
+
+
+def _cfstp_space(policy: str, with_model: bool) -> SearchSpace:
+    """A CFSTP solver's space: the deadline slack and ``serve_late`` (``cfla`` also
+    ``improved``); ``model``: the coalition value with the interference model
+    (``value=model``) whose α, β, γ (paper 1, eq. 4) are searched at :data:`CFSTP_BINS`
+    distances, as ``guerrero_oliver``'s ``bins`` space does."""
+    import baselines
+
+    defaults = baselines.available()[policy]
+    params: list[Param] = [
+        Param("slack", *SLACK_RANGE),
+        Param("serve_late", 0, 0, choices=(True, False)),
+    ]
+    if policy == "cfla":
+        params.append(Param("improved", 0, 0, choices=(False, True)))
+    own = tuple(params)
+    if with_model:
+        guerrero = _guerrero_bins(CFSTP_BINS)
+        params += list(guerrero.params)
+
+    def build(values: Mapping[str, Any], folder: Path) -> dict[str, Any]:
+        out = {p.name: values[p.name] for p in own}
+        if with_model:
+            out.update(value="model", **_write_model(bins_model(values, CFSTP_BINS), folder))
+        return out
+
+    def initial() -> dict[str, Any]:
+        out = _initial_values(own, defaults)
+        if with_model:
+            out.update(_guerrero_bins(CFSTP_BINS).initial())
+        return out
+
+    return SearchSpace(
+        policy,
+        "model" if with_model else "eq2",
+        tuple(params),
+        build,
+        initial,
+        default_params={"value": "model"} if with_model else {},
+        writes_model=with_model,
+        model=(lambda v, source: bins_model(v, CFSTP_BINS, source)) if with_model else None,
+    )
 
 
 def _spaces() -> dict[str, Callable[..., SearchSpace]]:
@@ -247,6 +313,13 @@ def _spaces() -> dict[str, Callable[..., SearchSpace]]:
         "bertsekas:main": lambda bins=None: _plain_space(
             "bertsekas", (Param("eps", 1e-4, 1.0, log=True),)
         ),
+        **{
+            f"{solver}:{name}": (
+                lambda bins=None, s=solver, m=(name == "model"): _cfstp_space(s, m)
+            )
+            for solver in ("edf", "cfla", "ccf", "cts")
+            for name in ("eq2", "model")
+        },
     }
 
 

@@ -37,7 +37,9 @@ def tune_cmd(
     ] = "guerrero_oliver",
     space: Annotated[
         str | None,
-        typer.Option(help="Search space: bins or power (guerrero_oliver); main (the others)."),
+        typer.Option(
+            help="Search space: bins or power (guerrero_oliver); eq2 or model (edf, cfla, ccf, cts); main (the others)."
+        ),
     ] = None,
     scenario: Annotated[str, typer.Option(help="Preset name or YAML file.")] = "deadline",
     set_: Annotated[
