@@ -49,9 +49,20 @@ SEARCH_SPACE: dict[str, tuple[float, float]] = {
     "world.reach": (0.2, 3.0),
 }
 
-#: Points tried first: the world before calibration, the best point of an earlier search and a
-#: small-depot, large-robot variant.
+#: Points tried first: the shipped presets' values (the calibration of preset version 0), the
+#: world before calibration, the best point of an earlier search and a small-depot, large-robot
+#: variant.
 STARTS: tuple[dict[str, float], ...] = (
+    {
+        "robots.0.radius": 8.0,
+        "behaviour.avoid_robot_gain": 5.0,
+        "behaviour.avoid_robot_range": 3.6,
+        "behaviour.avoid_static_gain": 1.4,
+        "behaviour.avoid_static_range": 10.1,
+        "world.depot.radius": 18.7,
+        "tasks.size": 5.5,
+        "world.reach": 2.9,
+    },
     {
         "robots.0.radius": 5.0,
         "behaviour.avoid_robot_gain": 2.0,
