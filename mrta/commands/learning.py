@@ -32,7 +32,7 @@ def tune_cmd(
         str,
         typer.Argument(
             help="Policy to tune: guerrero_oliver, threshold_priority, response_threshold, "
-            "bertsekas."
+            "bertsekas, edf, cfla, ccf, cts."
         ),
     ] = "guerrero_oliver",
     space: Annotated[
