@@ -25,6 +25,7 @@ from mrta_env.environment import (
 )
 from mrta_env.registration import register_envs
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
+from mrta_env.vector_env import CopyError, VectorEnv, vector_env
 
 __version__ = "0.1.0"
 
@@ -33,15 +34,18 @@ register_envs()
 __all__ = [
     "AgentKeyError",
     "ConfigError",
+    "CopyError",
     "MRTAAECEnv",
     "MRTAParallelEnv",
     "RobotView",
     "ScenarioConfig",
     "Snapshot",
     "TaskView",
+    "VectorEnv",
     "env",
     "load_scenario",
     "parallel_env",
     "preset_names",
     "raw_env",
+    "vector_env",
 ]
