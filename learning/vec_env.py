@@ -128,6 +128,9 @@ class StackedAgents(gymnasium.Env):
         )
 
     def reset(self, seed: int | None = None, options: dict | None = None):
+        """Reset the wrapped env with ``seed`` (and seed :attr:`np_random` with it, as
+        gymnasium's ``Env.reset`` does; the env's own streams come from the wrapped env)."""
+        super().reset(seed=seed)
         obs, infos = self.par.reset(seed=seed, options=options)
         return self._stack(obs), {"agents": self._infos(infos)}
 
