@@ -7,8 +7,16 @@ terminal state and never bootstraps the value there — and every preset of this
 its time limit; it also lacks ``seed``, ``has_attr``, ``env_method``, ``env_is_wrapped`` and
 ``action_masks``, which SB3 2.x and MaskablePPO call.
 
-The adapter is two thin layers around SB3's own vector envs, so the auto-reset, the
-``terminal_observation`` and the ``TimeLimit.truncated`` flag are SB3's code:
+:func:`make_vec_env` runs E copies on :class:`mrta_env.vector_env.VectorEnv` (in this
+process, or one spawn worker process per copy) in its same-step autoreset mode, and
+:class:`VectorSlots` turns its ``(E, n, ...)`` arrays into SB3's ``VecEnv`` with one slot per
+agent (``num_envs = E * n``): per-slot rewards, dones, infos (the agent's own info; when the
+copy's episode ends, the final step's, plus ``TimeLimit.truncated = truncated and not
+terminated`` and the slot's row of ``terminal_observation``, as SB3's own vector envs set
+them), ``action_masks`` per slot, and ``get_attr``/``env_method``/``env_is_wrapped`` answered
+per slot from the slot's copy. ``mrta bench``'s item ``vector`` measures the vector env against
+a loop of single envs; on SB3's side it is as fast as the route it replaced, which stays
+available in two layers around SB3's own vector envs:
 
 1. :class:`StackedAgents` turns a ParallelEnv whose agents all live for the whole episode into
    one gymnasium ``Env`` with stacked observations ``(n, *obs)`` and actions ``(n, *act)``
@@ -16,14 +24,9 @@ The adapter is two thin layers around SB3's own vector envs, so the auto-reset, 
    in ``info["rewards"]`` and ``info["agents"]``; ``action_masks()`` is the wrapped env's. The
    agents' infos leave out the base env's ``action_mask`` array: the learner's masks are
    ``action_masks()`` (for the task-choice env, the decision masks), and SB3 deep-copies every
-   info on every step.
-2. ``DummyVecEnv`` (``envs == 1``) or ``SubprocVecEnv`` (one worker process per copy) runs E
-   copies; SB3 sets ``TimeLimit.truncated = truncated and not terminated`` and stores the
-   final observation as ``terminal_observation`` before resetting.
-3. :class:`AgentSlots` splits each copy's n agents into n slots (``num_envs = E * n``): per-slot
-   rewards, dones, infos (the agent's own info plus the copy's ``TimeLimit.truncated`` and its
-   row of ``terminal_observation``), ``action_masks`` per slot, and ``get_attr``/``env_method``/
-   ``env_is_wrapped`` answered per slot from the slot's copy.
+   info on every step. It passes gymnasium's ``check_env``.
+2. :class:`AgentSlots` splits a ``DummyVecEnv``/``SubprocVecEnv`` of :class:`StackedAgents`
+   copies into n slots each, with the same slot rules as :class:`VectorSlots`.
 
 >>> import mrta_env
 >>> venv = make_vec_env(lambda: mrta_env.parallel_env("deadline", **{"env.observation": "flat"}),
@@ -43,9 +46,13 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
-from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv, VecEnvWrapper
+from stable_baselines3.common.env_util import is_wrapped
+from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
-__all__ = ["StackedAgents", "AgentSlots", "make_vec_env"]
+from mrta_env.vector_env import CopyError, VectorEnv
+from mrta_env.workers import START_METHOD
+
+__all__ = ["StackedAgents", "AgentSlots", "VectorSlots", "make_vec_env"]
 
 #: methods whose result is one value per agent (split over the slots, not repeated)
 PER_AGENT_METHODS = ("action_masks",)
@@ -257,22 +264,196 @@ class AgentSlots(VecEnvWrapper):
         return self.venv.seed(seed)
 
 
+def _has_attr(env: Any, name: str) -> bool:
+    return hasattr(env, name)
+
+
+def _is_wrapped(env: Any, wrapper_class: type) -> bool:
+    return is_wrapped(env, wrapper_class)
+
+
+def _item(v: Any) -> Any:
+    return v.item() if isinstance(v, np.generic) else v
+
+
+class VectorSlots(VecEnv):
+    """An SB3 ``VecEnv`` over :class:`mrta_env.vector_env.VectorEnv` (same-step autoreset),
+    one slot per agent: what :class:`StackedAgents` + ``DummyVecEnv``/``SubprocVecEnv`` +
+    :class:`AgentSlots` do, in one layer and with the per-agent arrays batched by the copies.
+
+    Slot ``s`` is agent ``s % n`` of copy ``s // n``. When a copy's episode ends, each of its
+    slots is done and its info is the final step's, with ``terminal_observation`` (the slot's
+    row of the final observation) and ``TimeLimit.truncated = truncated and not terminated``
+    (SB3's rule: PPO bootstraps the value there); the returned observation is the new
+    episode's first, and ``reset_infos`` holds its infos. ``action_masks()`` and
+    ``env_method("action_masks")`` are per slot (the copy's ``action_masks()`` when it has one,
+    e.g. the task-choice env's decision masks); ``get_attr``/``env_method``/``env_is_wrapped``
+    are answered per slot from the slot's copy. ``seed(s)`` seeds copy ``e`` with ``s + e`` at
+    the next reset (SB3's rule).
+
+    :param venv: the vector env, built with ``autoreset="same_step"``; its per-agent
+        observation space must be a ``Box`` (flat observations).
+    """
+
+    def __init__(self, venv: VectorEnv):
+        if venv.autoreset != "same_step":
+            raise ValueError(f"venv.autoreset={venv.autoreset!r}: SB3 needs 'same_step'")
+        if not isinstance(venv.single_observation_space, spaces.Box):
+            raise TypeError(
+                f"observations must be a Box to be stacked, got {venv.single_observation_space}"
+            )
+        self.venv = venv
+        self.n = venv.n
+        self.copies = venv.num_envs
+        self._copy_seeds: list[int | None] = [None] * self.copies
+        super().__init__(
+            num_envs=self.copies * self.n,
+            observation_space=venv.single_observation_space,
+            action_space=venv.single_action_space,
+        )
+
+    # ------------------------------------------------------------------ slots
+
+    def _flat(self, x: np.ndarray) -> np.ndarray:
+        return x.reshape(self.num_envs, *x.shape[2:])
+
+    def _slot_infos(self, infos: dict[str, Any]) -> list[dict[str, Any]]:
+        keys = [k for k, v in infos.items() if k != "action_mask" and isinstance(v, np.ndarray)]
+        return [{k: _item(infos[k][j]) for k in keys} for j in range(self.n)]
+
+    def _slots_of(self, indices: Any) -> tuple[list[int], list[int]]:
+        slots = list(self._get_indices(indices))
+        return slots, sorted({s // self.n for s in slots})
+
+    # ------------------------------------------------------------------ VecEnv
+
+    def reset(self) -> np.ndarray:
+        options = list(self._options[:: self.n])
+        if any(o != options[0] for o in options):
+            raise ValueError("set_options: every copy must get the same options here")
+        obs, infos = self.venv.reset(seed=self._copy_seeds, options=options[0] or None)
+        self._copy_seeds = [None] * self.copies
+        self._reset_seeds()
+        self._reset_options()
+        self._infos_of = infos
+        self.reset_infos = [
+            info for e in range(self.copies) for info in self._slot_infos(self._copy(infos, e))
+        ]
+        return self._flat(obs)
+
+    def _copy(self, infos: dict[str, Any], e: int) -> dict[str, Any]:
+        """Copy ``e``'s per-agent info arrays (the keys it has: gymnasium's ``_key`` masks)."""
+        return {
+            k: v[e]
+            for k, v in infos.items()
+            if isinstance(v, np.ndarray)
+            and v.ndim >= 2
+            and infos.get(f"_{k}", (True,) * (e + 1))[e]
+        }
+
+    def step_async(self, actions: np.ndarray) -> None:
+        actions = np.asarray(actions)
+        self._actions = actions.reshape(self.copies, self.n, *actions.shape[1:])
+
+    def step_wait(self):
+        obs, rewards, terms, truncs, infos = self.venv.step(self._actions)
+        dones = np.zeros(self.num_envs, bool)
+        slot_infos: list[dict[str, Any]] = []
+        finals = infos["final_observation"]
+        for e in range(self.copies):
+            now = self._slot_infos(self._copy(infos, e))
+            if finals[e] is None:  # SB3's own vector envs flag every step
+                for d in now:
+                    d["TimeLimit.truncated"] = False
+                slot_infos += now
+                continue
+            terminated = bool(terms[e].any())
+            truncated = bool(truncs[e].any()) and not terminated
+            final = self._slot_infos(
+                {k: v for k, v in infos["final_info"][e].items() if isinstance(v, np.ndarray)}
+            )
+            for j in range(self.n):
+                d = final[j]
+                d["TimeLimit.truncated"] = truncated
+                d["terminal_observation"] = finals[e][j]
+                slot_infos.append(d)
+                self.reset_infos[e * self.n + j] = now[j]
+            dones[e * self.n : (e + 1) * self.n] = True
+        return self._flat(obs), rewards.reshape(-1).astype(np.float32), dones, slot_infos
+
+    def action_masks(self) -> np.ndarray:
+        """``(num_envs, n_actions)``: every slot's mask (what MaskablePPO asks for)."""
+        return self._flat(self.venv.action_masks())
+
+    def seed(self, seed: int | None = None) -> Sequence[int | None]:
+        """Seed the copies for their next reset: copy e gets ``seed + e`` (SB3's rule)."""
+        if seed is None:
+            seed = int(np.random.randint(0, np.iinfo(np.uint32).max, dtype=np.uint32))
+        self._copy_seeds = [seed + e for e in range(self.copies)]
+        return list(self._copy_seeds)
+
+    def close(self) -> None:
+        self.venv.close()
+
+    def _per_copy(self, fn: Callable[..., list[Any]], copies: list[int]) -> dict[int, Any]:
+        try:
+            return dict(zip(copies, fn(copies), strict=True))
+        except CopyError as err:  # SB3 asks with get_attr and expects AttributeError
+            if isinstance(err.error, AttributeError):
+                raise err.error from err
+            raise
+
+    def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
+        slots, copies = self._slots_of(indices)
+        res = self._per_copy(lambda c: self.venv.get_attr(attr_name, indices=c), copies)
+        return [res[s // self.n] for s in slots]
+
+    def has_attr(self, attr_name: str) -> bool:
+        return all(self.venv.apply(_has_attr, attr_name))
+
+    def set_attr(self, attr_name: str, value: Any, indices: Any = None) -> None:
+        _, copies = self._slots_of(indices)
+        self.venv.set_attr(attr_name, value, indices=copies)
+
+    def env_method(self, method_name: str, *args, indices: Any = None, **kwargs) -> list[Any]:
+        slots, copies = self._slots_of(indices)
+        if method_name == "action_masks" and not args and not kwargs:
+            masks = self.action_masks()
+            return [masks[s] for s in slots]
+        res = self._per_copy(
+            lambda c: self.venv.call(method_name, *args, indices=c, **kwargs), copies
+        )
+        if method_name in PER_AGENT_METHODS:
+            return [res[s // self.n][s % self.n] for s in slots]
+        return [res[s // self.n] for s in slots]
+
+    def env_is_wrapped(self, wrapper_class: type, indices: Any = None) -> list[bool]:
+        slots, copies = self._slots_of(indices)
+        res = self._per_copy(
+            lambda c: self.venv.apply(_is_wrapped, wrapper_class, indices=c), copies
+        )
+        return [res[s // self.n] for s in slots]
+
+    def get_images(self) -> Sequence[np.ndarray | None]:
+        return [None] * self.num_envs
+
+
 def make_vec_env(
     env_fn: Callable[[], ParallelEnv],
     envs: int = 1,
     subprocess: bool | None = None,
     start_method: str | None = None,
-) -> AgentSlots:
-    """``envs`` copies of ``env_fn()`` as one VecEnv with a slot per agent. ``subprocess``
-    (default: ``envs > 1``) runs each copy in its own worker process (SB3's
-    ``SubprocVecEnv``; ``env_fn`` is shipped with cloudpickle)."""
-    if envs < 1:
-        raise ValueError(f"envs={envs}: must be >= 1")
+) -> VectorSlots:
+    """``envs`` copies of ``env_fn()`` as one VecEnv with a slot per agent
+    (:class:`VectorSlots` over :class:`mrta_env.vector_env.VectorEnv`). ``subprocess``
+    (default: ``envs > 1``) runs each copy in its own worker process (``env_fn`` is shipped
+    with cloudpickle); workers start with ``spawn``, the start method of every pool of the
+    project (``start_method`` may only name it)."""
+    if isinstance(envs, bool) or not isinstance(envs, (int, np.integer)) or envs < 1:
+        raise ValueError(f"envs={envs!r}: must be an integer >= 1")
+    if start_method not in (None, START_METHOD):
+        raise ValueError(f"start_method={start_method!r}: the workers start with {START_METHOD!r}")
     if subprocess is None:
         subprocess = envs > 1
-    probe = env_fn()
-    n = len(probe.possible_agents)
-    probe.close()
-    fns = [lambda: StackedAgents(env_fn()) for _ in range(envs)]
-    venv = SubprocVecEnv(fns, start_method=start_method) if subprocess else DummyVecEnv(fns)
-    return AgentSlots(venv, n)
+    mode = "async" if subprocess else "sync"
+    return VectorSlots(VectorEnv([env_fn] * int(envs), mode=mode, autoreset="same_step"))

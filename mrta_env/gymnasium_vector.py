@@ -8,7 +8,7 @@ slots: slot ``s`` is agent ``s % n`` of copy ``s // n`` (parameter sharing), wit
 - observations ``(E * n, *obs)`` (dict observations: per key), actions ``(E * n,)``;
 - rewards, terminations, truncations ``(E * n,)``; the copy's team reward is every slot's;
 - infos: the env's per-agent infos as ``(E * n,)`` arrays, each with gymnasium's ``_key``
-  mask (all true), ``action_mask`` ``(E * n, K + 2)``, ``autoreset`` per slot;
+  mask of the slots that have it, ``action_mask`` ``(E * n, K + 2)``, ``autoreset`` per slot;
 - ``action_masks()`` ``(E * n, K + 2)`` bool (what MaskablePPO-style learners ask for);
 - autoreset ``NEXT_STEP`` (``metadata["autoreset_mode"]``), seeds as the vector env's:
   ``reset(seed=s)`` gives copy ``e`` the seed ``s + e`` (a list: one seed per copy).
@@ -86,7 +86,12 @@ class AgentSlotsVectorEnv(gymnasium.vector.VectorEnv):
             else:
                 continue
             out[k] = v
-            out[f"_{k}"] = np.ones(self.num_envs, bool)
+            have = infos.get(f"_{k}")  # only some copies have the key
+            out[f"_{k}"] = (
+                np.ones(self.num_envs, bool)
+                if have is None
+                else np.repeat(have, self.agents_per_copy)
+            )
         return out
 
     def reset(self, *, seed: int | list[int | None] | None = None, options: dict | None = None):

@@ -9,7 +9,7 @@
 | Masks              | ``venv.action_masks()`` and ``infos["action_mask"]``: ``(E, n, K + 2)`` bool |
 | Rewards            | ``(E, n)`` float64, per agent                                        |
 | Terminations, truncations | ``(E, n)`` bool                                               |
-| Infos              | one array per key: ``(E, n)`` for the env's per-agent infos, ``(E,)`` for ``autoreset`` |
+| Infos              | one array per key: ``(E, n)`` for the env's per-agent infos, ``(E,)`` for ``autoreset``; a key only some copies have comes with gymnasium's ``_key`` mask ``(E,)`` |
 | Modes              | ``sync`` (a loop in this process) or ``async`` (one worker process per copy) |
 
 The batched arrays are exactly the stacked results of E independent envs: copy ``e`` seeded
@@ -420,12 +420,7 @@ class VectorEnv:
         rewards = np.stack([r[1] for r in res])
         terms = np.stack([r[2] for r in res])
         truncs = np.stack([r[3] for r in res])
-        infos: dict[str, Any] = {}
-        for k in first[4]:
-            try:
-                infos[k] = np.stack([r[4][k] for r in res])
-            except (ValueError, KeyError):  # keys or shapes differ between copies
-                infos[k] = [r[4].get(k) for r in res]
+        infos = _batch_infos([r[4] for r in res])
         self._masks = None if first[5] is None else np.stack([r[5] for r in res])
         if self._masks is not None:
             infos["action_mask"] = self._masks
@@ -608,6 +603,26 @@ class VectorEnv:
         elif acts.dtype.kind not in "fiu":
             raise ValueError(f"actions: dtype {acts.dtype} given; numbers expected")
         return acts
+
+
+def _batch_infos(per_copy: list[dict[str, np.ndarray]]) -> dict[str, Any]:
+    """The copies' info arrays stacked per key. A key that only some copies have (a wrapped
+    env's step-only info, while another copy was just reset) is filled with zeros elsewhere
+    and gets gymnasium's ``_key`` mask ``(E,)`` of the copies that have it; values whose shapes
+    differ between copies stay a list."""
+    keys = list(dict.fromkeys(k for info in per_copy for k in info))
+    out: dict[str, Any] = {}
+    for k in keys:
+        have = np.array([k in info for info in per_copy])
+        ref = next(info[k] for info in per_copy if k in info)
+        values = [info[k] if k in info else np.zeros_like(ref) for info in per_copy]
+        try:
+            out[k] = np.stack(values)
+        except ValueError:
+            out[k] = values
+        if not have.all():
+            out[f"_{k}"] = have
+    return out
 
 
 def _batch(space: gymnasium.Space, shape: tuple[int, int]) -> gymnasium.Space:

@@ -160,3 +160,46 @@ def test_vec_env_methods_sb3_calls():
         np.testing.assert_array_equal(obs[3:], np.stack([tobs[a] for a in twin.possible_agents]))
     finally:
         venv.close()
+
+
+@pytest.mark.parametrize("mode", ["task", "bid"])
+def test_the_vector_env_route_equals_the_two_layer_route_slot_for_slot(mode):
+    """make_vec_env (VectorSlots over mrta_env.vector_env) against StackedAgents in SB3's
+    DummyVecEnv split by AgentSlots: the same observations, rewards, dones, masks and infos
+    (terminal observations and TimeLimit.truncated included) over two episodes of 2 copies."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from learning.vec_env import AgentSlots, StackedAgents, VectorSlots
+
+    fn = _fn(mode, TRUNCATED)
+    new = make_vec_env(fn, envs=2, subprocess=False)
+    old = AgentSlots(DummyVecEnv([lambda: StackedAgents(fn()) for _ in range(2)]), 3)
+    assert isinstance(new, VectorSlots) and new.num_envs == old.num_envs == 6
+    assert new.observation_space == old.observation_space
+    assert new.action_space == old.action_space
+    new.seed(7)
+    old.seed(7)
+    np.testing.assert_array_equal(new.reset(), old.reset())
+    assert new.reset_infos == old.reset_infos
+    rng = np.random.default_rng(1)
+    ends = 0
+    for _ in range(300):
+        if mode == "task":
+            masks = new.action_masks()
+            np.testing.assert_array_equal(masks, old.action_masks())
+            acts = np.array([rng.choice(np.flatnonzero(m)) for m in masks])
+        else:
+            acts = rng.uniform(-1, 1, (6, 2)).astype(np.float32)
+        a, b = new.step(acts), old.step(acts)
+        for x, y in zip(a[:3], b[:3], strict=True):
+            np.testing.assert_array_equal(x, y)
+        for i, j in zip(a[3], b[3], strict=True):
+            assert i.keys() == j.keys()
+            for k in i:
+                np.testing.assert_array_equal(i[k], j[k])
+        ends += int(a[2].any())
+        if ends == 2:
+            break
+    assert ends == 2
+    new.close()
+    old.close()
