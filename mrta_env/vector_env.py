@@ -150,10 +150,10 @@ def _stack_obs(obs: dict[str, Any], agents: Sequence[str]) -> Any:
 
 
 def _stack_infos(infos: dict[str, dict], agents: Sequence[str]) -> dict[str, np.ndarray]:
-    first = infos.get(agents[0], {})
+    rows = [infos.get(a) or {} for a in agents]
     out = {}
-    for k in first:
-        values = [infos.get(a, {}).get(k) for a in agents]
+    for k in rows[0]:
+        values = [row.get(k) for row in rows]
         try:
             out[k] = np.asarray(values)
         except ValueError:  # ragged values: kept one per agent
@@ -206,7 +206,7 @@ class _Copy:
         if self.pending:  # next-step autoreset: the row is ignored
             return self.reset(None, None)
         if self.discrete:
-            acts = {a: int(row[j]) for j, a in enumerate(self.agents)}
+            acts = dict(zip(self.agents, row.tolist(), strict=True))  # Python ints
         else:
             acts = {a: row[j] for j, a in enumerate(self.agents)}
         obs, rewards, terms, truncs, infos = self.env.step(acts)

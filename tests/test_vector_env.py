@@ -329,3 +329,31 @@ def test_the_docs_batched_api_example_runs():
     section = doc.split("## Batched API", 1)[1]
     code = re.search(r"```python\n(.*?)```", section, re.DOTALL)[1]
     exec(compile(code, "integrations.md:batched", "exec"), {"__name__": "batched_api"})
+
+
+# --------------------------------------------------------------------------- bench item
+
+
+def test_pick_maps_uniform_numbers_to_valid_actions_only_and_to_each_of_them():
+    from mrta.bench.vector import pick
+
+    masks = np.array([[True, False, True, True], [False, False, True, False]])
+    u = np.random.default_rng(0).random((2000, 2))
+    acts = pick(masks[None], u)  # (2000, 2)
+    assert masks[0][acts[:, 0]].all() and (acts[:, 1] == 2).all()
+    counts = np.bincount(acts[:, 0], minlength=4)
+    assert counts[1] == 0 and min(counts[[0, 2, 3]]) > 600  # uniform over the valid ones
+    assert pick(masks, np.array([0.0, 0.999999])).tolist() == [0, 2]
+
+
+def test_the_vector_bench_item_measures_all_three_variants_in_one_run():
+    from mrta.bench import ITEMS, vector
+
+    assert vector in ITEMS and vector.KEY == "vector"
+    r = vector._measure_vector(steps=6, rounds=2, envs=2, warmup=2)
+    for k in ("loop", "sync", "async"):
+        assert r[f"{k}_steps_per_s"] > 0
+    assert r["ratio_sync"] == pytest.approx(r["sync_steps_per_s"] / r["loop_steps_per_s"])
+    assert r["meets_target"] == (r["ratio_sync"] >= vector.VECTOR_TARGET)
+    rows = vector.report_rows(r, True)
+    assert len(rows) == 2 and "sync" in rows[0] and "async" in rows[1]
