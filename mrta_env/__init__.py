@@ -6,6 +6,9 @@
 
 Every preset is also a versioned PettingZoo module (``mrta_env.deadline_v1.parallel_env()``),
 registered on import: ``pettingzoo.make("parallel", "mrta/deadline_v1")``.
+``mrta_env.vector_env("deadline", num_envs=8)`` batches E copies into ``(E, n, ...)`` arrays
+(:mod:`mrta_env.vector_env`); ``gymnasium.make_vec("mrta/deadline-v1", num_envs=8)`` gives them
+as a gymnasium vector env with one slot per agent.
 """
 
 from mrta_env import actions  # noqa: F401  (KEEP, serve(slot), release(K))
