@@ -570,6 +570,8 @@ class VectorEnv:
     def _seeds(self, seed: Any, idx: list[int]) -> list[int | None]:
         if seed is None:
             return [None] * len(idx)
+        if isinstance(seed, np.ndarray) and seed.ndim == 0:
+            seed = seed.item()
         if isinstance(seed, (Sequence, np.ndarray)) and not isinstance(seed, (str, bytes)):
             seeds = list(seed)
             if len(seeds) != len(idx):

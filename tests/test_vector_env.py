@@ -134,6 +134,11 @@ def test_seeds_per_copy_an_integer_and_a_list():
     for e, s in enumerate([9, 2, 9]):
         np.testing.assert_array_equal(obs[e], _stack(twin.reset(seed=s)[0], agents))
     np.testing.assert_array_equal(obs[0], obs[2])
+    # numpy seeds are seeds: an array of them, a numpy integer, a 0-d array
+    again, _ = venv.reset(seed=np.array([9, 2, 9]))
+    np.testing.assert_array_equal(again, obs)
+    for s in (np.int64(40), np.array(40)):
+        np.testing.assert_array_equal(venv.reset(seed=s)[0], venv.reset(seed=40)[0])
     venv.close()
 
 
