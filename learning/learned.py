@@ -4,10 +4,14 @@ experiment files, ``mrta compare`` locally or on Ray).
 
 It is registered through the ``mrta.policies`` entry point (``baselines`` may not import
 ``learning``). The model loads in the process that runs the episode (each pool or Ray worker),
-with one torch thread. Its shape (mode, K, robots, observation size, actions; stored in the
-model file) must match the scenario's, or it is refused with both shapes named;
+with one torch thread. A model of the flat MLP (``mrta train --net mlp``) is tied to one
+observation space: its shape (mode, K, robots, observation size, actions; stored in the model
+file) must match the scenario's, or it is refused with both shapes named;
 ``any_team_size=true`` accepts another robot count (the network is shared over robots, so it
-runs at any team size: for generalisation studies).
+runs at any team size: for generalisation studies). A model of the slot-equivariant network
+(``--net set``, :mod:`learning.nets`) is not: the policy calls its actor directly on the
+scenario's own layout (:func:`learning.nets.slot_layout`), so it plays any K, any team size
+and any ``env.nearby_robots`` without ``any_team_size``.
 
 * task mode: the model picks each free robot's task (the masks of
   :func:`learning.task_env.decision_masks`; a robot at work keeps its task);
@@ -71,13 +75,23 @@ def build_network(meta: ModelMeta) -> Any:
     mode, algo = get_mode(meta.shape.mode), get_algorithm(meta.algo)
     obs_space, act_space = mode.spaces(meta.shape.observation_size, meta.shape.actions)
     net = meta.net
-    cls = algo.policy_class()
+    cls = algo.policy_for(net.kind)
+    if net.kind == "set":
+        from learning.policies import set_policy_kwargs
+
+        kwargs = set_policy_kwargs(net.model_dump(), mode.name)
+    else:
+        kwargs = {"net_arch": {"pi": list(net.pi), "vf": list(net.vf)},
+                  "activation_fn": getattr(torch.nn, ACTIVATIONS[net.activation])}  # fmt: skip
     with _global_streams_kept():
-        return cls(
-            obs_space, act_space, lambda _: 0.0,
-            net_arch={"pi": list(net.pi), "vf": list(net.vf)},
-            activation_fn=getattr(torch.nn, ACTIVATIONS[net.activation]),
-        )  # fmt: skip
+        return cls(obs_space, act_space, lambda _: 0.0, **kwargs)
+
+
+def _describe_net(meta: ModelMeta) -> str:
+    net = meta.net
+    if net.kind == "set":
+        return f"set, hidden {net.hidden}, inputs {net.inputs}"
+    return f"{net.kind} {net.pi}/{net.vf}"
 
 
 def load_network(path: str | Path) -> tuple[ModelMeta, Any]:
@@ -91,7 +105,7 @@ def load_network(path: str | Path) -> tuple[ModelMeta, Any]:
         first = str(exc).strip().splitlines()[0]
         raise ValueError(
             f"path={str(path)!r}: its weights do not fit the network its mrta.json describes "
-            f"({meta.net.kind} {meta.net.pi}/{meta.net.vf}): {first[:300]}"
+            f"({_describe_net(meta)}): {first[:300]}"
         ) from None
     policy.set_training_mode(False)
     return meta, policy
@@ -125,6 +139,9 @@ class LearnedPolicy(Policy):
         self._rng = np.random.default_rng(self.seed)
         self._network = None
         self.auction = None
+        #: a set network: the layout of the scenario being played (set at each reset)
+        self.set_net = self.meta["net"]["kind"] == "set"
+        self._layout = None
 
     def _load(self) -> Any:
         if self._network is None:
@@ -144,7 +161,15 @@ class LearnedPolicy(Policy):
                 "actions": actions}  # fmt: skip
 
     def reset(self, env: Any) -> None:
-        check_shape(self.meta, self._shape(env), self.path, self.any_team_size)
+        if self.set_net:  # any K, team size and nearby count: the actor reads the layout
+            from learning.nets import slot_layout
+
+            self._layout = slot_layout(env, self.mode.name)
+            size = self._shape(env)["observation_size"]
+            if self._layout.size != size:  # pragma: no cover - the mode and nets disagree
+                raise ValueError(f"layout of {self._layout.size} values, observation of {size}")
+        else:
+            check_shape(self.meta, self._shape(env), self.path, self.any_team_size)
         self._load()
         # a stream per (policy seed, episode seed): episodes differ, reruns repeat
         episode = getattr(env.unwrapped, "_np_random_seed", None)
@@ -156,6 +181,8 @@ class LearnedPolicy(Policy):
         """The network's actions for the rows ``x`` (one per robot): the most likely ones, or
         (``deterministic=false``) drawn from the policy's own stream."""
         network = self._load()
+        if self.set_net:
+            return self._set_predict(network, x, kw.get("action_masks"))
         if self.deterministic:
             return network.predict(x, deterministic=True, **kw)[0]
         import torch
@@ -163,6 +190,32 @@ class LearnedPolicy(Policy):
         with torch.random.fork_rng(devices=[]):  # sample from our stream, restore torch's
             torch.manual_seed(int(self._rng.integers(2**63 - 1)))
             return network.predict(x, deterministic=False, **kw)[0]
+
+    def _set_predict(self, network: Any, x: np.ndarray, masks: np.ndarray | None) -> np.ndarray:
+        """A set network's actions, from its actor called on this scenario's layout: the
+        (masked) most likely action or the mean bid, or (``deterministic=false``) a draw from
+        the same distributions SB3 samples in training (softmax; Gaussian with the shared
+        ``log_std``), from the policy's own stream. Bids are clipped to [-1, 1]."""
+        import torch
+
+        from learning.policies import MASKED_LOGIT
+
+        actor = network.mlp_extractor.actor
+        with torch.no_grad():
+            out = actor(torch.as_tensor(np.asarray(x, np.float32)), self._layout)
+            g = None
+            if not self.deterministic:
+                g = torch.Generator().manual_seed(int(self._rng.integers(2**63 - 1)))
+            if hasattr(network.action_space, "n"):  # logits over the task-choice actions
+                if masks is not None:
+                    out = torch.where(torch.as_tensor(np.asarray(masks, bool)), out, MASKED_LOGIT)
+                if g is None:
+                    return out.argmax(dim=-1).numpy()
+                return torch.multinomial(out.softmax(dim=-1), 1, generator=g).squeeze(-1).numpy()
+            if g is not None:
+                noise = torch.randn(out.shape, generator=g)
+                out = out + network.log_std.exp() * noise
+            return out.clamp(-1.0, 1.0).numpy()
 
     def act(self, env: Any) -> dict[str, int]:
         self._load()

@@ -6,8 +6,9 @@ A mode (:class:`LearnedMode`) says what a learner of it is: the env it trains on
 a picklable factory), the observation and action sizes a model needs on a given scenario
 (``sizes``), the algorithms that train it and the default one, and how the ``learned`` policy
 turns the base env's state into its network's input and its output into the base env's actions
-(``reset`` and ``act``). An algorithm (:class:`Algorithm`) names its SB3 class and network
-class and whether it takes action masks.
+(``reset`` and ``act``). An algorithm (:class:`Algorithm`) names its SB3 class, its network
+classes (the MLP, and by kind the others ``mrta train --net`` selects: ``set``, the
+slot-equivariant networks of :mod:`learning.nets`) and whether it takes action masks.
 
 The two built-in modes:
 
@@ -59,6 +60,20 @@ class Algorithm:
     masked: bool = False
     #: the ``rollout_buffer_class`` SB3 sets for it (None: SB3's default for the algorithm)
     rollout_buffer_class: Callable[[], Any] | None = None
+    #: the network classes of the other network kinds it trains (``mrta train --net``), by
+    #: kind; ``policy_class`` is the ``mlp`` one
+    nets: dict[str, Callable[[], Any]] = field(default_factory=dict)
+
+    def policy_for(self, net: str) -> Any:
+        """The network class of kind ``net`` (``mlp``, or one of ``nets``); ``ValueError``
+        naming the kinds it trains."""
+        if net == "mlp":
+            return self.policy_class()
+        if net not in self.nets:
+            raise ValueError(
+                f"net={net!r}; algo {self.name!r} trains {', '.join(['mlp', *self.nets])}"
+            )
+        return self.nets[net]()
 
 
 @dataclass(frozen=True)
@@ -320,8 +335,22 @@ def _mlp() -> Any:
     return ActorCriticPolicy
 
 
-register_algorithm(Algorithm("ppo", _ppo, _mlp))
-register_algorithm(Algorithm("maskable_ppo", _maskable_ppo, _masked_mlp, masked=True))
+def _set() -> Any:
+    from learning.policies import SetPolicy
+
+    return SetPolicy
+
+
+def _masked_set() -> Any:
+    from learning.policies import MaskedSetPolicy
+
+    return MaskedSetPolicy
+
+
+register_algorithm(Algorithm("ppo", _ppo, _mlp, nets={"set": _set}))
+register_algorithm(
+    Algorithm("maskable_ppo", _maskable_ppo, _masked_mlp, masked=True, nets={"set": _masked_set})
+)
 register_mode(
     LearnedMode(
         "bid", "bid in paper 1's auction", _bid_env, _bid_sizes,

@@ -51,6 +51,8 @@ __all__ = [
     "ACTIVATIONS",
     "ModelMeta",
     "MlpNet",
+    "SetNet",
+    "SetModelMeta",
     "ModelShape",
     "read_member",
     "read_model_meta",
@@ -132,10 +134,11 @@ class MlpNet(_Strict):
     flat observation, one activation, the action head of the mode (a categorical over the
     actions in task mode, a diagonal Gaussian with a learned ``log_std`` in bid mode).
 
-    ``net`` names its ``kind``: another network (e.g. one equivariant over the task slots) is
-    another model with its own ``kind``, and the field becomes a union tagged by it."""
+    ``net`` names its ``kind``: the other network, :class:`SetNet`, is another model with its
+    own ``kind``, read by :class:`SetModelMeta` (:func:`validate_meta` picks the class by the
+    kind, so that every error names the field of that network)."""
 
-    kind: Literal["mlp"] = Field(description="the network's kind: mlp")
+    kind: Literal["mlp"] = Field(description="the network's kind: mlp or set")
     pi: Annotated[list[Layer], Field(min_length=0, max_length=16)]
     vf: Annotated[list[Layer], Field(min_length=0, max_length=16)]
     activation: Literal[tuple(ACTIVATIONS)] = Field(  # type: ignore[valid-type]
@@ -150,6 +153,38 @@ class MlpNet(_Strict):
 
         pi, vf = [inputs, *self.pi], [inputs, *self.vf]
         return mlp(pi) + mlp(vf) + (pi[-1] + 1) * actions + vf[-1] + 1 + actions
+
+
+class SetNet(_Strict):
+    """The slot-equivariant network of :mod:`learning.nets` (``mrta train --net set``): one
+    hidden width, one activation, and the feature counts it reads (own, per slot, nearby),
+    which must be those of this version's observation fields for the model's mode: the same
+    weights then run at any K and any team size."""
+
+    kind: Literal["set"] = Field(description="the network's kind: set")
+    hidden: Annotated[int, Field(ge=1, le=512)]
+    activation: Literal[tuple(ACTIVATIONS)] = Field(  # type: ignore[valid-type]
+        description=f"one of {', '.join(ACTIVATIONS)}"
+    )
+    inputs: Annotated[list[Annotated[int, Field(ge=1, le=10_000)]],
+                      Field(min_length=3, max_length=3)]  # fmt: skip
+
+    def check(self, mode: str, observation_size: int, actions: int) -> int:
+        """The network's weight count, once its inputs are checked against the layout of
+        ``mode``'s observation of this size (:func:`learning.nets.layout_of_size`)."""
+        from learning.nets import layout_of_size, parameter_count
+
+        try:
+            layout = layout_of_size(mode, observation_size, actions)
+        except ValueError as exc:
+            raise FieldErrors([("shape.observation_size", observation_size, str(exc))]) from None
+        if list(layout.features) != self.inputs:
+            raise FieldErrors(
+                [("net.inputs", self.inputs, f"this version's observation fields give "
+                  f"{list(layout.features)} (own, per-slot, nearby features) in mode {mode}: the "
+                  "model was trained on another observation layout; train it again")]
+            )  # fmt: skip
+        return parameter_count(layout.features, len(layout.other_actions), self.hidden)
 
 
 JsonScalar = str | int | float | bool | None
@@ -175,12 +210,21 @@ class ModelMeta(_Strict):
             raise FieldErrors(
                 [("algo", self.algo, f"mode {mode.name} trains with {', '.join(mode.algos)}")]
             )
-        n = self.net.parameters(self.shape.observation_size, self.shape.actions)
+        if isinstance(self.net, SetNet):
+            n = self.net.check(mode.name, self.shape.observation_size, self.shape.actions)
+        else:
+            n = self.net.parameters(self.shape.observation_size, self.shape.actions)
         if n > MAX_PARAMETERS:
             raise FieldErrors(
                 [("net", self.net.model_dump(), f"{n:,} weights; at most {MAX_PARAMETERS:,}")]
             )
         return self
+
+
+class SetModelMeta(ModelMeta):
+    """``mrta.json`` of a model of the set network (``net.kind: set``)."""
+
+    net: SetNet
 
 
 # --------------------------------------------------------------------------- reading
@@ -249,7 +293,9 @@ def validate_meta(raw: Any, path: str | Path) -> ModelMeta:
             "describe its network); convert it, without running anything in it, with "
             f"`python -m learning.run_files upgrade {path} NEW.zip`"
         )
-    return validate(ModelMeta, raw, f"model file {str(path)!r} ({META_NAME})")
+    net = raw.get("net") if isinstance(raw, dict) else None
+    cls = SetModelMeta if isinstance(net, dict) and net.get("kind") == "set" else ModelMeta
+    return validate(cls, raw, f"model file {str(path)!r} ({META_NAME})")
 
 
 def read_model_meta(path: str | Path) -> dict[str, Any]:

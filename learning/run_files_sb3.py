@@ -34,6 +34,7 @@ __all__ = [
     "save_checkpoint",
     "save_policy",
     "resume_model",
+    "policy_kwargs",
     "checkpoint_callback",
 ]
 
@@ -41,6 +42,8 @@ __all__ = [
 def net_meta(policy: Any) -> dict[str, Any]:
     """The ``net`` entry of a model file's metadata for an SB3 actor-critic ``policy``; a
     ``ValueError`` for a network the model files cannot describe."""
+    if hasattr(policy, "net_meta"):  # a network that describes itself (learning.policies)
+        return policy.net_meta()
     arch = policy.net_arch
     pi, vf = (arch, arch) if isinstance(arch, list) else (arch.get("pi", []), arch.get("vf", []))
     names = {cls: name for name, cls in ACTIVATIONS.items()}
@@ -84,22 +87,37 @@ def save_policy(model: Any, path: Path, meta: dict[str, Any]) -> None:
     )
 
 
+def policy_kwargs(net: dict[str, Any], mode: str) -> dict[str, Any]:
+    """The ``policy_kwargs`` SB3 builds the network a model file's ``net`` describes with (the
+    MLP: none, SB3's default network)."""
+    if net["kind"] == "mlp":
+        return {}
+    from learning.policies import set_policy_kwargs
+
+    return set_policy_kwargs(net, mode)
+
+
 def resume_model(
-    ckpt: Path, algo: str, venv: Any, hp: dict[str, Any], shape: dict[str, Any], tb: str
-) -> Any:
+    ckpt: Path, algo: str, venv: Any, hp: dict[str, Any], shape: dict[str, Any], tb: str,
+    kind: str = "mlp",
+) -> Any:  # fmt: skip
     """The SB3 model of checkpoint ``ckpt``, on ``venv``, loaded by SB3's own loader with a
     replacement for every pickled entry of its ``data`` (the network class, the spaces, the
     schedules from ``hp``; the last observations start empty, as the env restarts; the last
     finished episodes come from the checkpoint's JSON), from the bytes that were checked;
-    nothing in the file is unpickled."""
+    nothing in the file is unpickled. ``kind``: the network kind the run trains, which must be
+    the checkpoint's."""
     meta, raw, data, episodes = read_checkpoint(ckpt)
     check_shape(meta.model_dump(mode="json"), shape, ckpt)
     if meta.algo != algo:
         raise ValueError(f"resume: {ckpt} was trained with algo={meta.algo!r}, not {algo!r}")
     spec = get_algorithm(algo)
+    net = meta.net.model_dump(mode="json")
+    if net["kind"] != kind:
+        raise ValueError(f"resume: {ckpt} was trained with net={net['kind']!r}, not {kind!r}")
     replacements = {
-        "policy_class": spec.policy_class(),
-        "policy_kwargs": {},
+        "policy_class": spec.policy_for(kind),
+        "policy_kwargs": policy_kwargs(net, meta.shape.mode),
         "observation_space": venv.observation_space,
         "action_space": venv.action_space,
         "learning_rate": hp["learning_rate"],

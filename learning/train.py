@@ -22,7 +22,8 @@ modes, their envs, algorithms and default algorithm come from :mod:`learning.mod
     TensorBoard logs (``tensorboard --logdir out/tb``); a resumed run continues its curve.
 ``model.zip``
     The final model: its network's weights (``policy.pth``) and its metadata (``mrta.json``:
-    shape, algorithm, network architecture, auction parameters, scenario), nothing pickled
+    shape, algorithm, network (``net``: the MLP's layers, or the set network's width and
+    inputs), auction parameters, scenario), nothing pickled
     (:mod:`learning.run_files`): the ``learned`` policy reads it.
 ``config.yaml``
     The exact command, the scenario (name and every resolved value), seed, settings, package
@@ -50,7 +51,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field
@@ -65,6 +66,7 @@ from learning.modes import (
     resolve_algo,
 )
 from learning.run_files import (
+    ACTIVATIONS,
     CHECKPOINTS,
     CONFIG_FILE,
     CURVE_FILE,
@@ -81,6 +83,7 @@ from learning.run_files_sb3 import (
     checkpoint_callback,
     net_meta,
     no_distribution_checks,
+    policy_kwargs,
     resume_model,
     save_checkpoint,
     save_policy,
@@ -138,6 +141,39 @@ class HyperParams(BaseModel):
     normalize_advantage: Annotated[bool, Field(strict=True)] = True
     target_kl: Annotated[Real, Field(gt=0, le=1e6)] | None = None
     stats_window_size: Annotated[Whole, Field(ge=1, le=100_000)] = 100
+
+
+class SetNetArgs(BaseModel):
+    """``train(net=...)`` for the slot-equivariant network (:mod:`learning.nets`): ``"set"``,
+    or a mapping with ``kind: set`` and any of the fields below."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    kind: Literal["set"]
+    #: None: :data:`learning.nets.DEFAULT_HIDDEN`
+    hidden: Annotated[Whole, Field(ge=1, le=512)] | None = None
+    activation: Literal[tuple(ACTIVATIONS)] = "tanh"  # type: ignore[valid-type]
+
+
+def check_net(net: Any, mode: LearnedMode) -> dict[str, Any]:
+    """``net`` (``"mlp"``, ``"set"`` or a mapping, :class:`SetNetArgs`) as the settings a run
+    records: ``{"kind": "mlp"}`` or the set network's kind, width and activation; one error
+    naming the value and what is allowed."""
+    if net == "mlp" or net == {"kind": "mlp"}:
+        return {"kind": "mlp"}
+    from learning.nets import DEFAULT_HIDDEN, layout_modes  # torch: imported when needed
+
+    if net == "set":
+        net = {"kind": "set"}
+    if not isinstance(net, dict) or net.get("kind") != "set":
+        raise ValueError(f"net={net!r}; allowed: mlp, set (or a mapping with kind: set)")
+    if mode.name not in layout_modes():
+        raise ValueError(
+            f"net='set': mode {mode.name!r} has no slot layout (learning.nets); set networks "
+            f"exist for mode {' or '.join(map(repr, layout_modes()))}"
+        )
+    checked = validate(SetNetArgs, net, "net").model_dump()
+    return {**checked, "hidden": checked["hidden"] or DEFAULT_HIDDEN}
 
 
 def check_hyperparams(hyperparams: dict[str, Any] | None) -> dict[str, Any]:
@@ -203,11 +239,12 @@ def algo_class(algo: str):
     return get_algorithm(algo).sb3_class()
 
 
-def policy_class(algo: str) -> Any:
-    """The network class ``algo`` trains (:mod:`learning.modes`): SB3's MLP actor-critic for
-    ``ppo``, and for ``maskable_ppo`` the same masked MLP with a cheaper rollout step
-    (:class:`learning.policies.MaskedMlpPolicy`)."""
-    return get_algorithm(algo).policy_class()
+def policy_class(algo: str, net: str = "mlp") -> Any:
+    """The network class ``algo`` trains (:mod:`learning.modes`): with ``net="mlp"`` SB3's MLP
+    actor-critic for ``ppo``, and for ``maskable_ppo`` the same masked MLP with a cheaper
+    rollout step (:class:`learning.policies.MaskedMlpPolicy`); with ``net="set"`` the
+    slot-equivariant networks (:class:`learning.policies.SetPolicy`, ``MaskedSetPolicy``)."""
+    return get_algorithm(algo).policy_for(net)
 
 
 def _check_imitation(mode: LearnedMode, teacher: str, episodes: int, epochs: int) -> None:
@@ -270,6 +307,7 @@ class _Plan:
     envs: int
     resume: bool
     settings: dict[str, Any]  #: what run.yaml records, and what a resume must repeat
+    net: dict[str, Any] = field(default_factory=lambda: {"kind": "mlp"})
     imitate: str | None = None
     imitate_episodes: int = 16
     imitate_epochs: int = 30
@@ -284,10 +322,11 @@ def _plan(
     scenario: Any, mode: str, algo: str | None, timesteps: int, seed: int, out: str | Path,
     envs: int, overrides: dict[str, Any] | None, resume: bool, auction: dict[str, Any] | None,
     hyperparams: dict[str, Any] | None, keep_checkpoints: int, imitate: str | None,
-    imitate_episodes: int, imitate_epochs: int,
+    imitate_episodes: int, imitate_epochs: int, net: Any = "mlp",
 ) -> _Plan:  # fmt: skip
     """Step 1: every argument checked, the scenario resolved; nothing built or written."""
     spec, algo = _check_args(mode, algo, timesteps, envs, seed, keep_checkpoints)
+    net = check_net(net, spec)
     overrides = dict(overrides or {})
     auction = dict(auction or {})
     if auction and not spec.takes_auction:
@@ -324,8 +363,10 @@ def _plan(
     if imitate is not None:  # recorded only when used: older runs resume unchanged
         settings["imitate"] = {"teacher": imitate, "episodes": imitate_episodes,
                                "epochs": imitate_epochs}  # fmt: skip
+    if net["kind"] != "mlp":  # likewise: an MLP run's settings are those of before
+        settings["net"] = net
     return _Plan(scenario, cfg, spec, algo, overrides, auction, hp, out, timesteps, seed, envs,
-                 resume, json.loads(json.dumps(settings, default=str)), imitate,
+                 resume, json.loads(json.dumps(settings, default=str)), net, imitate,
                  imitate_episodes, imitate_epochs)  # fmt: skip
 
 
@@ -366,11 +407,14 @@ def _probe(plan: _Plan) -> tuple[dict[str, Any], int]:
 def _build_model(plan: _Plan, venv: Any, ckpt: Path | None, shape: dict[str, Any]) -> Any:
     """Step 4: the SB3 model, new or resumed from ``ckpt``."""
     tb = str(plan.out / TB_DIR)
+    kind = plan.net["kind"]
     if ckpt is not None:
-        return resume_model(ckpt, plan.algo, venv, plan.hp, shape, tb)
+        return resume_model(ckpt, plan.algo, venv, plan.hp, shape, tb, kind)
+    kwargs = policy_kwargs(plan.net, plan.mode.name)
     try:
-        return algo_class(plan.algo)(policy_class(plan.algo), venv, seed=plan.seed,
+        return algo_class(plan.algo)(policy_class(plan.algo, kind), venv, seed=plan.seed,
                                      device="cpu", verbose=0, tensorboard_log=tb,
+                                     **({"policy_kwargs": kwargs} if kwargs else {}),
                                      **plan.hp)  # fmt: skip
     except TypeError as exc:
         raise ValueError(f"hyperparams: {exc}") from None
@@ -449,6 +493,7 @@ def _finish(
         "total_wall_time_s": round(wall + sum(e.get("wall_time_s") or 0 for e in earlier), 3),
         **({"imitation": imitation} if imitation is not None else {}),
         "shape": meta["shape"],
+        "net": meta["net"],
         "wall_time_s": round(wall, 3),
         "env_steps_per_s": round(steps_per_s, 2) if steps_per_s == steps_per_s else None,
         "torch_threads": torch.get_num_threads(),
@@ -487,6 +532,7 @@ def train(
     imitate: str | None = None,
     imitate_episodes: int = 16,
     imitate_epochs: int = 30,
+    net: Any = "mlp",
 ) -> TrainResult:
     """Train a parameter-shared policy and write ``out`` (module docstring).
 
@@ -517,10 +563,14 @@ def train(
         training seeds ``seed, seed + 1, ...``, and the copy is saved as the step-0 checkpoint.
     :param imitate_episodes: teacher episodes recorded for the copy.
     :param imitate_epochs: passes of behaviour cloning over them.
+    :param net: the network: ``"mlp"`` (SB3's MLP actor-critic, the default) or ``"set"`` (the
+        slot-equivariant network of :mod:`learning.nets`, which plays any K and any team size;
+        a mapping ``{"kind": "set", "hidden": 64, "activation": "tanh"}`` sets its size,
+        :class:`SetNetArgs`); recorded in run.yaml (set only), config.yaml and the model file.
     """
     plan = _plan(scenario, mode, algo, timesteps, seed, out, envs, overrides, resume,
                  auction, hyperparams, keep_checkpoints, imitate, imitate_episodes,
-                 imitate_epochs)  # fmt: skip
+                 imitate_epochs, net)  # fmt: skip
     ckpt = _checkpoint_to_resume(plan)
 
     import torch

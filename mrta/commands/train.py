@@ -29,6 +29,13 @@ def train(
     scenario: Annotated[str, typer.Argument(help="Preset name (see `mrta presets`) or YAML file.")],
     mode: Annotated[str, typer.Option(help=_MODES_HELP)] = "task",
     algo: Annotated[str | None, typer.Option(help=_ALGOS_HELP)] = None,
+    net: Annotated[
+        str,
+        typer.Option(
+            help="The network: mlp (the flat MLP) or set (slot-equivariant: one shared "
+            "per-slot encoder with pooling over slots and robots; plays any K and team size)."
+        ),
+    ] = "mlp",
     timesteps: Annotated[int, typer.Option(help="Agent steps in total.", min=1)] = 100_000,
     seed: Annotated[int, typer.Option(help="Seed of the network and of training.", min=0)] = 0,
     out: Annotated[
@@ -96,7 +103,7 @@ def train(
             auction=parse_params(auction or [], "--auction"),
             hyperparams=parse_params(hp or [], "--hp"), checkpoint_every=checkpoint_every,
             keep_checkpoints=keep_checkpoints, imitate=imitate,
-            imitate_episodes=imitate_episodes, imitate_epochs=imitate_epochs,
+            imitate_episodes=imitate_episodes, imitate_epochs=imitate_epochs, net=net,
             progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
         )  # fmt: skip
     except (ConfigError, UsageFailure, OutputError, ValueError, TypeError) as exc:
