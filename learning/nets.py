@@ -78,6 +78,7 @@ __all__ = [
     "layout_for",
     "layout_of_size",
     "register_layout",
+    "ModeLayout",
     "layout_modes",
     "SlotSetActor",
     "SlotSetValue",
@@ -165,10 +166,11 @@ def _block(fields: tuple[Field, ...], start: int, K: int, prefix: str):
 
 
 @dataclass(frozen=True)
-class _ModeLayout:
-    """How one mode extends the base observation: ``extras(K, D)`` ->
-    ``(own entries, per-slot entries of slot k as a function, own names, slot names,
-    size)``, and how the output maps to slots."""
+class ModeLayout:
+    """How one mode extends the base observation of ``D`` values, for :func:`register_layout`
+    (a new mode's set network is one such registration): ``extras(K, D)`` -> ``(own entries,
+    a function of k giving slot k's entries, own names, per-slot names, observation size)``,
+    and how the output maps to the slots."""
 
     extras: Callable[[int, int], tuple[list[int], Callable[[int], list[int]], list[str],
                                        list[str], int]]  # fmt: skip
@@ -180,10 +182,10 @@ class _ModeLayout:
     base_of: Callable[[int, int], int]
 
 
-_LAYOUTS: dict[str, _ModeLayout] = {}
+_LAYOUTS: dict[str, ModeLayout] = {}
 
 
-def register_layout(mode: str, layout: _ModeLayout, replace: bool = False) -> None:
+def register_layout(mode: str, layout: ModeLayout, replace: bool = False) -> None:
     """Give mode ``mode`` a slot layout (its set network becomes available)."""
     if mode in _LAYOUTS and not replace:
         raise ValueError(f"mode {mode!r} already has a slot layout")
@@ -195,7 +197,7 @@ def layout_modes() -> tuple[str, ...]:
     return tuple(_LAYOUTS)
 
 
-def _mode_layout(mode: str) -> _ModeLayout:
+def _mode_layout(mode: str) -> ModeLayout:
     if mode not in _LAYOUTS:
         raise ValueError(
             f"net=set: mode {mode!r} has no slot layout; set networks exist for mode "
@@ -303,11 +305,11 @@ def _bid_base(size: int, K: int) -> int:
 
 register_layout(
     "task",
-    _ModeLayout(_task_extras, _task_outputs, lambda a: a - n_actions(0),
+    ModeLayout(_task_extras, _task_outputs, lambda a: a - n_actions(0),
                 lambda size, K: size - n_actions(K)),
 )  # fmt: skip
 register_layout(
-    "bid", _ModeLayout(_bid_extras, lambda K: (K, tuple(range(K)), ()), lambda a: a, _bid_base)
+    "bid", ModeLayout(_bid_extras, lambda K: (K, tuple(range(K)), ()), lambda a: a, _bid_base)
 )
 
 
@@ -343,6 +345,19 @@ def _pools(z: th.Tensor, valid: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
     return mean, top
 
 
+class _RowsAndShared(nn.Module):
+    """One linear layer over ``cat([x_k, y])`` for every row k of ``x`` (B, S, a) with the same
+    ``y`` (B, b), computed as ``W_x x_k + W_y y``: ``y``'s part once per sample, not per row."""
+
+    def __init__(self, a: int, b: int, out: int):
+        super().__init__()
+        self.rows = nn.Linear(a, out)
+        self.shared = nn.Linear(b, out, bias=False)
+
+    def forward(self, x: th.Tensor, y: th.Tensor) -> th.Tensor:
+        return self.rows(x) + self.shared(y).unsqueeze(1)
+
+
 class _SlotTrunk(nn.Module):
     """Steps 1-4 of the module docstring: per-slot embeddings ``z`` (B, K, h), the known slots
     (B, K) and the summary (B, 4 h)."""
@@ -352,10 +367,12 @@ class _SlotTrunk(nn.Module):
         Fs, Ft, Fn = features
         h = hidden
         self.hidden = h
+        self.act = act()
         self.own = _mlp([Fs, h, h], act)
         self.nearby = _mlp([Fn, h, h], act)
-        self.slot = _mlp([Ft + 2 * h, h, h], act)
-        self.mix = _mlp([3 * h, h], act)
+        self.slot_in = _RowsAndShared(Ft, 2 * h, h)  # the slot's features with the context
+        self.slot_out = _mlp([h, h], act)
+        self.mix = _RowsAndShared(h, 2 * h, h)  # e_k with the slots' mean and max
 
     @staticmethod
     def count(features: tuple[int, int, int], hidden: int) -> int:
@@ -365,8 +382,8 @@ class _SlotTrunk(nn.Module):
                 + _mlp_count([3 * h, h]))  # fmt: skip
 
     def forward(self, obs: th.Tensor, layout: SlotLayout):
-        idx = layout.tensors()
-        B, K = obs.shape[0], layout.K
+        idx = {k: v.to(obs.device) for k, v in layout.tensors().items()}
+        B = obs.shape[0]
         own = self.own(obs[:, idx["own"]])
         if layout.M > 0:
             rows = obs[:, idx["near"]]  # (B, M, Fn)
@@ -375,11 +392,9 @@ class _SlotTrunk(nn.Module):
             near = own.new_zeros(B, self.hidden)
         context = th.cat([own, near], dim=-1)  # (B, 2h)
         slots = obs[:, idx["slot"]]  # (B, K, Ft)
-        e = self.slot(th.cat([slots, context.unsqueeze(1).expand(B, K, -1)], dim=-1))
+        e = self.slot_out(self.act(self.slot_in(slots, context)))  # (B, K, h), shared over k
         known = obs[:, idx["known"]] > 0.5
-        mean, top = _pools(e, known)
-        z = self.mix(th.cat([e, mean.unsqueeze(1).expand_as(e), top.unsqueeze(1).expand_as(e)],
-                            dim=-1))  # fmt: skip
+        z = self.act(self.mix(e, th.cat(_pools(e, known), dim=-1)))  # Deep Sets layer
         zmean, ztop = _pools(z, known)
         return z, known, th.cat([context, zmean, ztop], dim=-1)
 
@@ -429,7 +444,7 @@ class SlotSetActor(nn.Module):
         out = self.slot_head(z).squeeze(-1)  # (B, K): one shared head over the slots
         if self.other_head is not None:
             out = th.cat([out, self.other_head(summary)], dim=-1)
-        return out.index_select(1, layout.tensors()["order"])
+        return out.index_select(1, layout.tensors()["order"].to(out.device))
 
 
 class SlotSetValue(nn.Module):
