@@ -10,7 +10,8 @@
 # pip resolved are printed (docs/integrations.md quotes them).
 #
 # INTEGRATIONS_VENVS=DIR keeps the venvs in DIR (default: a temporary directory, removed).
-# INTEGRATIONS_ONLY=NAME runs one of them (rllib_ppo, tianshou_ppo).
+# INTEGRATIONS_ONLY=NAME runs one of them (rllib_ppo, tianshou_ppo); a snippet still running
+# after INTEGRATIONS_TIMEOUT seconds (default 900) fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PIP_DISABLE_PIP_VERSION_CHECK=1 SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy
@@ -50,7 +51,7 @@ integration() {
     "$venv/bin/python" -m pip freeze --exclude-editable | grep -iE "^($versions)==" || true
     section "integration $name: python docs/snippets/$name.py"
     start=$SECONDS
-    if "$venv/bin/python" "docs/snippets/$name.py"; then
+    if timeout "${INTEGRATIONS_TIMEOUT:-900}" "$venv/bin/python" "docs/snippets/$name.py"; then
         echo "PASSED $name: ran in $((SECONDS - start)) s"
     else
         echo "FAILED $name: docs/snippets/$name.py exited $? after $((SECONDS - start)) s"
