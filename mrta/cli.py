@@ -18,6 +18,7 @@ from mrta.app import UsageFailure, app, err_console
 #: the modules of mrta.commands, in the order `mrta --help` lists their commands; importing one
 #: registers its commands on `app`
 COMMANDS = ("run", "listing", "sweeps", "fit", "calibrate", "train", "learning", "bench")
+COMMANDS += ("tune_grid",)
 for _name in COMMANDS:
     importlib.import_module(f"mrta.commands.{_name}")
 

@@ -28,9 +28,16 @@ from mrta_env.config import (
 )
 from mrta_env.config_errors import shown
 from mrta_env.schema import Whole
+from mrta_env.seed_sets import parse_seeds
 from mrta_env.shipped import shipped_names
 
-__all__ = ["PolicySpec", "ExperimentConfig", "load_experiment", "experiment_names"]
+__all__ = [
+    "PER_CELL_KEY",
+    "PolicySpec",
+    "ExperimentConfig",
+    "load_experiment",
+    "experiment_names",
+]
 
 #: largest seed (numpy's generators take any non-negative integer; CSV readers want int64)
 MAX_SEED = 2**63 - 1
@@ -55,15 +62,27 @@ def _non_finite(value: Any, key: str) -> list[tuple[str, Any, str]]:
     return []
 
 
+#: the key of a policy entry that names a folder of per-cell tuned files (:mod:`mrta.per_cell`)
+PER_CELL_KEY = "per_cell"
+
+
 class PolicySpec(BaseModel):
-    """A policy of an experiment: a registered baseline name and its parameters."""
+    """A policy of an experiment: a registered baseline name and its parameters; optionally
+    ``per_cell: FOLDER``, a folder of tuned parameters keyed by grid cell (:mod:`mrta.per_cell`:
+    at each grid point the policy plays that cell's tuned parameters)."""
 
     model_config = ConfigDict(extra="allow", frozen=True)
     name: str
 
     @property
     def params(self) -> dict[str, Any]:
-        return dict(self.model_extra or {})
+        """The parameters the entry gives (``per_cell`` is not one)."""
+        return {k: v for k, v in (self.model_extra or {}).items() if k != PER_CELL_KEY}
+
+    @property
+    def per_cell(self) -> str | None:
+        """The folder of per-cell tuned files the entry names, or None."""
+        return (self.model_extra or {}).get(PER_CELL_KEY)
 
 
 class ExperimentConfig(StrictModel):
@@ -83,6 +102,14 @@ class ExperimentConfig(StrictModel):
     reference: Whole | str | None = None
     """The policy the summary's paired differences are taken against: an index into
     ``policies`` or the name of exactly one of them (default: the first listed)."""
+
+    @field_validator("seeds", mode="before")
+    @classmethod
+    def _seed_set(cls, seeds: Any) -> Any:
+        """``seeds: evaluation:0-15`` (a named seed set, :mod:`mrta_env.seed_sets`) or a list."""
+        if isinstance(seeds, str):
+            return parse_seeds(seeds, "seeds", max_count=MAX_RUNS)
+        return seeds
 
     @field_validator("name")
     @classmethod
@@ -108,6 +135,13 @@ class ExperimentConfig(StrictModel):
         for i, spec in enumerate(self.policies):
             for k, v in spec.params.items():
                 errors += _non_finite(v, f"policies.{i}.{k}")
+            extra = spec.model_extra or {}
+            folder = extra.get(PER_CELL_KEY)
+            if PER_CELL_KEY in extra and not (isinstance(folder, str) and folder.strip()):
+                errors.append(
+                    (f"policies.{i}.{PER_CELL_KEY}", folder,
+                     "a folder of per-cell tuned files (written by `mrta tune-grid`), as text")
+                )  # fmt: skip
         points = max(len(self.points), 1) * math.prod(len(v) for v in self.grid.values())
         runs = points * len(self.policies) * len(self.seeds)
         if points > MAX_POINTS:

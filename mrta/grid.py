@@ -23,8 +23,10 @@ __all__ = [
     "Episode",
     "FIXED_COLUMNS",
     "MODEL_COLUMN",
+    "PER_CELL_COLUMN",
     "SEED_COLUMN",
     "Sweep",
+    "Variant",
     "as_experiment",
     "episodes",
     "grid_columns",
@@ -40,6 +42,10 @@ SEED_COLUMN = "seed"
 #: the column after the policy parameters: the hash of the files the row's policy read (its
 #: model and tuned files; :func:`mrta.provenance.model_digest`), empty when it read none
 MODEL_COLUMN = "model_sha256"
+#: the column (before ``model_sha256``, in an experiment with a ``per_cell`` policy entry only)
+#: that names the per-cell folder a row's parameters came from (:mod:`mrta.per_cell`); empty for
+#: the rows of the other entries
+PER_CELL_COLUMN = "per_cell"
 
 
 def policy_key(policy: str, params: Iterable[tuple[str, Any]]) -> str:
@@ -72,6 +78,8 @@ class Episode:
     """The grid point: dotted overrides applied after the experiment's ``set``."""
     seed: int
     key: str
+    per_cell: str | None = None
+    """The per-cell folder the parameters came from (:mod:`mrta.per_cell`), or None."""
 
     @property
     def policy_key(self) -> str:
@@ -96,11 +104,50 @@ def as_experiment(experiment: Any) -> ExperimentConfig:
     return load_experiment(experiment)
 
 
-def _policy_params(exp: ExperimentConfig) -> list[tuple[str, dict[str, Any]]]:
+@dataclass(frozen=True, eq=False)
+class Variant:
+    """A policy of a sweep as it runs: one per listed entry, or, for an entry with
+    ``per_cell``, one per cell of the grid (:mod:`mrta.per_cell`)."""
+
+    index: int
+    """The entry's index in the experiment's ``policies``."""
+    name: str
+    params: dict[str, Any]
+    """Every parameter (the entry's or the cell's values, else the defaults)."""
+    given: dict[str, Any]
+    """The parameters the policy is built with (the entry's, and the cell's tuned ones)."""
+    per_cell: str | None = None
+    cell: str | None = None
+    """The cell's folder name inside ``per_cell``."""
+
+    @property
+    def key(self) -> str:
+        """:func:`policy_key` of the variant."""
+        return policy_key(self.name, self.params.items())
+
+
+def _resolved(exp: ExperimentConfig, points: Sequence[Mapping[str, Any]]) -> list[Any]:
+    """The resolved scenario at every grid point (``set``, then the point)."""
+    from mrta_env.config import load_scenario
+
+    base = load_scenario(exp.scenario, exp.set)
+    return [load_scenario(base, dict(p)) for p in points]
+
+
+def _variants(
+    exp: ExperimentConfig, points: Sequence[Mapping[str, Any]]
+) -> tuple[list[Variant], list[list[int]]]:
+    """Every variant, and per grid point the variant each listed entry plays there; unknown
+    names or parameters, and per-cell folders without a cell of the grid, raise one
+    :class:`ConfigError` naming ``policies.<i>``."""
     import baselines
+    from mrta.per_cell import cell_name, cell_text, cell_values, load_per_cell
 
     registry = baselines.available()
-    out, errors = [], []
+    variants: list[Variant] = []
+    at: list[list[int]] = [[-1] * len(exp.policies) for _ in points]
+    errors: list[tuple[str, Any, str]] = []
+    scenarios: list[Any] | None = None
     for i, spec in enumerate(exp.policies):
         if spec.name not in registry:
             errors.append(
@@ -122,11 +169,69 @@ def _policy_params(exp: ExperimentConfig) -> list[tuple[str, dict[str, Any]]]:
                     f"{spec.name} has no such parameter; parameters: {listed}",
                 )
             )
-        if not bad:
-            out.append((spec.name, {**defaults, **spec.params}))
+        if bad:
+            continue
+        if spec.per_cell is None:
+            variants.append(Variant(i, spec.name, {**defaults, **spec.params}, dict(spec.params)))
+            for row in at:
+                row[i] = len(variants) - 1
+            continue
+        where = f"policies.{i}.per_cell"
+        try:
+            pc = load_per_cell(spec.per_cell)
+            if pc.index.policy != spec.name:
+                raise ConfigError(
+                    f"per-cell folder {spec.per_cell}",
+                    [("policy", pc.index.policy, f"tuned files of {spec.name}")],
+                )
+            if scenarios is None:
+                scenarios = _resolved(exp, points)
+            by_cell: dict[str, int] = {}
+            missing: list[str] = []
+            for j, scenario in enumerate(scenarios):
+                try:
+                    values = cell_values(scenario, pc.keys)
+                except KeyError as exc:
+                    raise ConfigError(
+                        f"per-cell index of {spec.per_cell}",
+                        [("keys", pc.keys, f"{exc.args[0]} is not a key of the scenario")],
+                    ) from None
+                try:
+                    name = cell_name(values)
+                except ValueError:
+                    name = None
+                if name not in by_cell:
+                    params = pc.params(name) if name is not None else None
+                    if params is None:
+                        missing.append(cell_text(values))
+                        continue
+                    for k, v in spec.params.items():
+                        if k in params and params[k] != v:
+                            errors.append(
+                                (f"policies.{i}.{k}", v,
+                                 f"the per-cell tuned files set {k} ({name}: {params[k]!r}); "
+                                 "leave it out of the entry")
+                            )  # fmt: skip
+                    given = {**params, **spec.params}
+                    variants.append(
+                        Variant(i, spec.name, {**defaults, **given}, given, spec.per_cell, name)
+                    )
+                    by_cell[name] = len(variants) - 1
+                at[j][i] = by_cell[name]
+            if missing:
+                have = ", ".join(pc.cell_names()) or "none"
+                errors.append(
+                    (where, spec.per_cell,
+                     f"no tuned file for the cell {'; '.join(dict.fromkeys(missing))} of this "
+                     f"experiment's grid (cells keyed by {', '.join(pc.keys)}); the folder has "
+                     f"the cells: {have}. Tune the missing cells (`mrta tune-grid`), or leave "
+                     "them out of the grid")
+                )  # fmt: skip
+        except ConfigError as exc:
+            errors.append((where, spec.per_cell, str(exc).replace("\n", ";")))
     if errors:
         raise ConfigError(f"experiment '{exp.name}'", errors)
-    return out
+    return variants, at
 
 
 class Sweep:
@@ -136,11 +241,17 @@ class Sweep:
     :class:`ConfigError` naming ``policies.<i>``) and owns:
 
     * ``points``: every grid point (the experiment's ``points`` x ``grid``), as dotted overrides;
-    * ``policies``: ``(name, every parameter with its value)`` per listed policy (the
-      experiment's values, else the defaults of ``baselines.available()``);
-    * ``episodes``: grid points (outer) x policies x seeds (inner), each with its key;
+    * ``variants``: every policy as it runs (:class:`Variant`): one per listed entry, and for
+      an entry with ``per_cell`` (:mod:`mrta.per_cell`) one per cell of the grid, playing that
+      cell's tuned parameters (a grid point without a tuned cell raises :class:`ConfigError`
+      naming ``policies.<i>.per_cell``, the cell and the cells the folder has);
+    * ``policies``: ``(name, every parameter with its value)`` per variant (the experiment's
+      or the cell's values, else the defaults of ``baselines.available()``);
+    * ``episodes``: grid points (outer) x listed entries x seeds (inner), each with its key
+      (a per-cell entry's key ends with ``per_cell=FOLDER``);
     * the columns: ``grid_columns``, ``param_columns`` (parameter -> column; a name already
-      used by another column becomes ``policy.<name>``), ``header``;
+      used by another column becomes ``policy.<name>``), ``per_cell`` when an entry has one
+      (:data:`PER_CELL_COLUMN`), ``header``;
     * the key of a row (:meth:`row_key`, :meth:`row_policy_key`) and the cells of a new one
       (:meth:`row`).
     """
@@ -148,14 +259,18 @@ class Sweep:
     def __init__(self, exp: ExperimentConfig, metric_names: Sequence[str] = ()):
         self.exp = exp
         self.points: list[dict[str, Any]] = exp.grid_points()
-        self.policies = _policy_params(exp)
+        self.variants, self._at = _variants(exp, self.points)
+        self.policies = [(v.name, v.params) for v in self.variants]
+        self.per_cell = any(v.per_cell for v in self.variants)
         self.grid_columns = _grid_keys(self.points)
         self._param_names = {name: list(params) for name, params in self.policies}
         self._set_columns(metric_names)
 
     def _set_columns(self, metric_names: Sequence[str]) -> None:
         self.metric_names = list(metric_names)
-        taken = {*FIXED_COLUMNS, SEED_COLUMN, MODEL_COLUMN, *self.grid_columns, *metric_names}
+        extra = [PER_CELL_COLUMN] if self.per_cell else []
+        taken = {*FIXED_COLUMNS, SEED_COLUMN, MODEL_COLUMN, *extra, *self.grid_columns,
+                 *metric_names}  # fmt: skip
         self.param_columns: dict[str, str] = {}
         for _, params in self.policies:
             for name in params:
@@ -164,6 +279,7 @@ class Sweep:
         self.header = [
             *FIXED_COLUMNS,
             *self.param_columns.values(),
+            *extra,
             MODEL_COLUMN,
             *self.grid_columns,
             SEED_COLUMN,
@@ -183,10 +299,14 @@ class Sweep:
         policy) raises :class:`ConfigError`."""
         out: list[Episode] = []
         seen: set[str] = set()
-        for point in self.points:
+        for j, point in enumerate(self.points):
             pcells = [(k, cell(point.get(k))) for k in self.grid_columns]
-            for i, (name, params) in enumerate(self.policies):
-                kcells = [(k, cell(v)) for k, v in params.items()]
+            for i, vi in enumerate(self._at[j]):
+                v = self.variants[vi]
+                name, params = v.name, v.params
+                kcells = [(k, cell(val)) for k, val in params.items()]
+                if v.per_cell is not None:
+                    kcells.append((PER_CELL_COLUMN, cell(v.per_cell)))
                 for seed in self.exp.seeds:
                     key = _key(name, kcells, pcells, cell(int(seed)))
                     if key in seen:
@@ -202,13 +322,14 @@ class Sweep:
                         )
                     seen.add(key)
                     out.append(
-                        Episode(name, tuple(params.items()), tuple(point.items()), int(seed), key)
-                    )
+                        Episode(name, tuple(params.items()), tuple(point.items()), int(seed), key,
+                                v.per_cell)
+                    )  # fmt: skip
         return out
 
     def policy_keys(self) -> list[str]:
-        """The key of each listed policy, in order (:func:`policy_key`)."""
-        return [policy_key(name, params.items()) for name, params in self.policies]
+        """The key of each variant (:attr:`policies`), in order (:func:`policy_key`)."""
+        return [v.key for v in self.variants]
 
     def row_key(self, row: Mapping[str, str]) -> str | None:
         """The episode key of a results.csv row (None if its policy is not one of the
@@ -216,9 +337,12 @@ class Sweep:
         names = self._param_names.get(row["policy"])
         if names is None:
             return None
+        kcells = [(n, row[self.param_columns[n]]) for n in names]
+        if self.per_cell and row.get(PER_CELL_COLUMN):
+            kcells.append((PER_CELL_COLUMN, row[PER_CELL_COLUMN]))
         return _key(
             row["policy"],
-            [(n, row[self.param_columns[n]]) for n in names],
+            kcells,
             [(k, row[k]) for k in self.grid_columns],
             row[SEED_COLUMN],
         )
@@ -235,6 +359,7 @@ class Sweep:
             "policy": ep.policy,
             MODEL_COLUMN: model,
             SEED_COLUMN: cell(ep.seed),
+            PER_CELL_COLUMN: cell(ep.per_cell),
         }
         cells.update({self.param_columns[k]: cell(v) for k, v in ep.params})
         cells.update({k: cell(ep.overrides.get(k)) for k in self.grid_columns})
@@ -256,7 +381,7 @@ def grid_columns(exp: ExperimentConfig) -> list[str]:
 
 
 def policy_params(exp: ExperimentConfig) -> list[tuple[str, dict[str, Any]]]:
-    """:attr:`Sweep.policies` of ``exp``."""
+    """:attr:`Sweep.policies` of ``exp`` (one per variant: per cell for a ``per_cell`` entry)."""
     return Sweep(exp).policies
 
 

@@ -229,15 +229,15 @@ def resolve_inputs(sweep: Sweep) -> Inputs:
     models: dict[str, str] = {}
     policy_files: dict[str, dict[str, str | None]] = {}
     errors = []
-    for i, ((name, params), pkey) in enumerate(
-        zip(sweep.policies, sweep.policy_keys(), strict=True)
-    ):
-        spec = exp.policies[i]
+    for v in sweep.variants:  # each entry, and each cell of a per-cell entry
+        i, name, params, pkey = v.index, v.name, v.params, v.key
+        if pkey in models:
+            continue
         try:
             with reads() as found:
-                baselines.make(name, **spec.params)
+                baselines.make(name, **v.given)
         except ValueError as exc:
-            errors.append((f"policies.{i}", {"name": name, **spec.params}, str(exc)))
+            errors.append((f"policies.{i}", {"name": name, **v.given}, str(exc)))
             continue
         mine: dict[str, str | None] = {}
         for path in map(Path, sorted(found)):

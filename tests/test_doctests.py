@@ -23,6 +23,7 @@ MODULES = [
     "mrta_env.files",
     "mrta_env.json_input",
     "mrta_env.render",
+    "mrta_env.seed_sets",
     "mrta_env.spacing",
     "mrta_env.stats",
     "mrta_env.streams",

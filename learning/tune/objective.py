@@ -86,7 +86,7 @@ def check_seeds(train: Sequence[int], heldout: Sequence[int]) -> tuple[list[int]
     if both:
         raise TuneError(
             f"train seeds and held-out seeds overlap: {both}; held-out seeds must never be used "
-            "for tuning (e.g. --train-seeds 0-9 --heldout-seeds 100-109)"
+            "for tuning (e.g. --train-seeds tuning:0-9 --heldout-seeds selection:0-9)"
         )
     return train, heldout
 

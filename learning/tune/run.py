@@ -31,6 +31,7 @@ from learning.tune.study import (
     work,
 )
 from learning.tune.study import finished as _finished
+from mrta_env.seed_sets import seeds_of
 from mrta_env.stats import ci95
 
 __all__ = ["tune", "check_sampler_seed", "RESULT_FILE", "RESULT_FORMAT"]
@@ -60,8 +61,8 @@ def tune(
     space_name: str | None = None,
     scenario: Any = "deadline",
     overrides: Mapping[str, Any] | None = None,
-    train_seeds: Sequence[int] = tuple(range(10)),
-    heldout_seeds: Sequence[int] = tuple(range(100, 110)),
+    train_seeds: Sequence[int] = tuple(seeds_of("tuning", 10)),
+    heldout_seeds: Sequence[int] = tuple(seeds_of("selection", 10)),
     trials: int = 50,
     storage: str | Path | None = None,
     study: str | None = None,
@@ -82,9 +83,10 @@ def tune(
     :param space_name: the space (``bins``/``power`` for ``guerrero_oliver``; None: the first).
     :param scenario: preset name, YAML path or mapping the episodes run on.
     :param overrides: dotted scenario overrides (``{"tasks.deadline": 900}``).
-    :param train_seeds: seeds the objective is measured on.
+    :param train_seeds: seeds the objective is measured on (default: the first 10 of the
+        ``tuning`` set, :mod:`mrta_env.seed_sets`).
     :param heldout_seeds: seeds the best and the default parameters are evaluated on; disjoint
-        from ``train_seeds``.
+        from ``train_seeds`` (default: the first 10 of the ``selection`` set).
     :param trials: finished trials the study should hold (a resumed study adds the missing).
     :param storage: Optuna storage URL or SQLite path (default ``out/study.db``).
     :param study: study name (default ``POLICY-SPACE-SCENARIO``).

@@ -46,10 +46,20 @@ def tune_cmd(
         list[str] | None,
         typer.Option("--set", "-s", help="Dotted scenario override KEY=VALUE; repeatable."),
     ] = None,
-    train_seeds: Annotated[str, typer.Option(help="Seeds tuned on, e.g. 0-9.")] = "0-9",
+    train_seeds: Annotated[
+        str,
+        typer.Option(
+            help="Seeds tuned on: a seed set (tuning, tuning:0-9; mrta_env.seed_sets) or seeds "
+            "like 2000000-2000009."
+        ),
+    ] = "tuning:0-9",
     heldout_seeds: Annotated[
-        str, typer.Option(help="Seeds the result is evaluated on (disjoint from the train seeds).")
-    ] = "100-109",
+        str,
+        typer.Option(
+            help="Seeds the result is evaluated on (disjoint from the train seeds), e.g. "
+            "selection:0-9."
+        ),
+    ] = "selection:0-9",
     trials: Annotated[
         int, typer.Option(help="Finished trials the study should hold (resumes add the rest).")
     ] = 50,
@@ -124,7 +134,10 @@ def tune_cmd(
 
 
 def _seeds(flag: str, text: str) -> list[int]:
-    return parse_int_list(text, flag, 0, 2**63 - 1, max_count=MAX_SEEDS)
+    """The seeds of a seed argument: explicit seeds or a named set (:mod:`mrta_env.seed_sets`)."""
+    from mrta_env.seed_sets import parse_seeds
+
+    return parse_seeds(text, flag, max_count=MAX_SEEDS)
 
 
 def _check_metric(scenario, overrides, metric: str) -> None:

@@ -73,7 +73,12 @@ def train(
     ] = 16,
     imitate_epochs: Annotated[int, typer.Option(help="Behaviour-cloning epochs.", min=1)] = 30,
     eval_seeds: Annotated[
-        int, typer.Option(help="Held-out evaluation episodes per policy (0: none).", min=0)
+        int,
+        typer.Option(
+            help="Held-out evaluation episodes per policy, on the first seeds of the selection "
+            "set (4000000, ...; mrta_env.seed_sets); 0: none.",
+            min=0,
+        ),
     ] = 10,
     workers: Annotated[int, typer.Option(help="Evaluation episodes run at once.", min=1)] = 2,
     progress: Annotated[bool, typer.Option(help="Show progress bars.")] = True,
@@ -87,6 +92,7 @@ def train(
     from mrta.compare import CompareError
     from mrta.compare import compare as run_compare
     from mrta_env.config import ConfigError
+    from mrta_env.seed_sets import seeds_of
 
     out_dir = out if out is not None else Path("runs") / "train" / f"{Path(scenario).stem}_{mode}"
     try:
@@ -120,7 +126,8 @@ def train(
     eval_dir = out_dir / "eval"
     try:
         run_compare(
-            evaluation_experiment(out_dir, eval_seeds), eval_dir, workers=workers,
+            evaluation_experiment(out_dir, seeds_of("selection", eval_seeds)), eval_dir,
+            workers=workers,
             progress=progress, resume=resume,
         )  # fmt: skip
     except (ConfigError, CompareError, ValueError) as exc:
@@ -143,8 +150,12 @@ def _short_spec(spec: str) -> str:
 def curve(
     run: Annotated[Path, typer.Argument(help="A `mrta train` output folder.")],
     seeds: Annotated[
-        str, typer.Option(help="Held-out seeds the checkpoints play, e.g. 1000000-1000007.")
-    ] = "1000000-1000007",
+        str,
+        typer.Option(
+            help="Held-out seeds the checkpoints play: a seed set (selection:0-7, the default; "
+            "mrta_env.seed_sets) or seeds like 4000000-4000007."
+        ),
+    ] = "selection:0-7",
     checkpoints: Annotated[
         Path | None, typer.Option(help="Folder of step_N.zip files (default RUN/checkpoints).")
     ] = None,
@@ -171,12 +182,15 @@ def curve(
     from learning.curves import evaluate_checkpoints, plot_curve
     from learning.episodes import EpisodeJob, on_time, run_episodes
     from learning.run_files import CHECKPOINTS, CURVE_FILE, MODEL_FILE, read_model_meta
-    from mrta.app import parse_int_list, user_errors
+    from mrta.app import user_errors
     from mrta_env.files import atomic_write_text, check_output_path
+    from mrta_env.seed_sets import parse_seeds
     from mrta_env.stats import ci95
 
     with user_errors():
-        seed_list = parse_int_list(seeds, "--seeds", 0, 2**31 - 1)
+        seed_list = parse_seeds(seeds, "--seeds")
+        if max(seed_list) > 2**31 - 1:
+            raise UsageFailure(f"--seeds {seeds!r}: seeds up to 2**31 - 1 = {2**31 - 1}")
         overrides = parse_sets(set_ or [])
         if not (run / MODEL_FILE).is_file() and not (checkpoints or run / CHECKPOINTS).is_dir():
             raise UsageFailure(
