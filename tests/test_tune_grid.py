@@ -206,3 +206,33 @@ def test_cell_names_are_stable_and_plain():
     for bad in ([1, 2], "a/b", math.inf * 0):
         with pytest.raises(ValueError, match="cannot name a cell"):
             cell_name({"k": bad})
+
+
+ONE = ["--policy", "threshold_priority", "--grid", "tasks.deadline=900", *SETS,
+       "--train-seeds", "tuning:0", "--heldout-seeds", "selection:0", "--pruner", "none",
+       "--no-progress"]  # fmt: skip
+
+
+def test_an_unfinished_cell_continues_its_study_and_a_busy_folder_is_refused(tmp_path):
+    import optuna
+
+    from mrta_env.files import folder_lock
+
+    out = tmp_path / "o"
+    first = CliRunner().invoke(app, ["tune-grid", *ONE, "--trials", "1", "--out", str(out)])
+    assert first.exit_code == 0, first.output
+    cell = out / "threshold_priority-main" / "tasks.deadline=900"
+    url = f"sqlite:///{cell / 'study.db'}"
+    name = yaml.safe_load((cell / "tuned.yaml").read_text())["study"]
+    kept = optuna.load_study(study_name=name, storage=url).trials[0].params
+    plan = CliRunner().invoke(app, ["tune-grid", *ONE, "--trials", "2", "--out", str(out),
+                                    "--dry-run"])  # fmt: skip
+    assert " partial" in plan.output and "episodes: at most 4 " in plan.output
+    with folder_lock(out / "threshold_priority-main"):
+        busy = CliRunner().invoke(app, ["tune-grid", *ONE, "--trials", "2", "--out", str(out)])
+    assert busy.exit_code == 2 and "in use by another run" in busy.output
+    more = CliRunner().invoke(app, ["tune-grid", *ONE, "--trials", "2", "--out", str(out)])
+    assert more.exit_code == 0, more.output
+    trials = optuna.load_study(study_name=name, storage=url).trials
+    assert len(trials) == 2 and trials[0].params == kept  # the first trial kept, one added
+    assert yaml.safe_load((cell / "tuned.yaml").read_text())["trials_finished"] == 2

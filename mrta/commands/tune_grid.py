@@ -275,34 +275,42 @@ def _add_cell(campaign: Campaign, target: Target, c: int) -> None:
 
 def run(campaign: Campaign, progress: bool = True, command: str | None = None) -> dict:
     """Run every study not done (a progress bar over the studies) and return
-    ``{(target folder, cell name): result}`` of every study (the tuned.yaml content)."""
+    ``{(target folder, cell name): result}`` of every study (the tuned.yaml content). Each
+    target's folder is locked while its cells run (:func:`mrta_env.files.folder_lock`), so two
+    campaigns may tune different policies into one OUT at once, never the same one."""
     import yaml
     from tqdm import tqdm
 
     from learning.tune import RESULT_FILE, tune
+    from mrta_env.files import folder_lock
 
     results: dict[tuple[str, str], dict[str, Any]] = {}
     studies = campaign.studies()
-    todo = [(t, c) for t, c in studies if campaign.status(t, c) != "done"]
+    done = sum(1 for t, c in studies if campaign.status(t, c) == "done")
     with tqdm(
-        total=len(studies), initial=len(studies) - len(todo), unit="cell", desc="tune-grid",
-        disable=not progress, file=sys.stderr,
+        total=len(studies), initial=done, unit="cell", desc="tune-grid", disable=not progress,
+        file=sys.stderr,
     ) as bar:  # fmt: skip
-        for t, c in studies:
-            here = campaign.cell_dir(t, c)
-            if (t, c) in todo:
-                bar.set_postfix_str(f"{t.folder} {campaign.names[c]}", refresh=True)
-                tune(
-                    t.policy, t.space, campaign.scenario, {**campaign.base, **campaign.cells[c]},
-                    campaign.train, campaign.heldout, campaign.trials, None, None, here,
-                    campaign.workers, campaign.pruner, campaign.bins, campaign.sampler_seed,
-                    campaign.objective, False, command=command, fixed=t.fixed,
-                )  # fmt: skip
-                bar.update(1)
-            _add_cell(campaign, t, c)
-            results[(t.folder, campaign.names[c])] = yaml.safe_load(
-                (here / RESULT_FILE).read_text(encoding="utf-8")
-            )
+        for t in campaign.targets:
+            with folder_lock(campaign.out / t.folder, "tune-grid folder"):
+                _check_index(campaign, t)
+                for c in range(len(campaign.cells)):
+                    here = campaign.cell_dir(t, c)
+                    if campaign.status(t, c) != "done":
+                        bar.set_postfix_str(f"{t.folder} {campaign.names[c]}", refresh=True)
+                        tune(
+                            t.policy, t.space, campaign.scenario,
+                            {**campaign.base, **campaign.cells[c]}, campaign.train,
+                            campaign.heldout, campaign.trials, None, None, here,
+                            campaign.workers, campaign.pruner, campaign.bins,
+                            campaign.sampler_seed, campaign.objective, False, command=command,
+                            fixed=t.fixed,
+                        )  # fmt: skip
+                        bar.update(1)
+                    _add_cell(campaign, t, c)
+                    results[(t.folder, campaign.names[c])] = yaml.safe_load(
+                        (here / RESULT_FILE).read_text(encoding="utf-8")
+                    )
     return results
 
 
