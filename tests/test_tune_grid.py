@@ -58,7 +58,20 @@ def test_a_campaign_writes_a_tuned_folder_per_cell_and_an_index(campaign):
             assert (out / folder / cell / "study.db").is_file()
         assert f"{out / folder}:" in output
     assert (out / "guerrero_oliver-bins" / CELLS[0] / "model.yaml").is_file()
-    assert "best on the held-out seeds, per cell:" in output
+    # per cell, the folder whose tuned parameters did best on the held-out (selection) seeds
+    best = yaml.safe_load((out / "best.yaml").read_text())
+    assert best["heldout_seeds"] == [4_000_000] and list(best["cells"]) == CELLS
+    for cell in CELLS:
+        scores = {
+            f: yaml.safe_load((out / f / cell / "tuned.yaml").read_text())["heldout"]["tuned"][
+                "objective"
+            ]["mean"]
+            for f in ("guerrero_oliver-bins", "threshold_priority-main")
+        }
+        assert best["cells"][cell]["heldout"] == scores
+        top = max(scores.values())
+        assert best["cells"][cell]["best"] == min(f for f, v in scores.items() if v == top)
+        assert f"{cell:<50} {best['cells'][cell]['best']}" in output
 
 
 def test_a_finished_campaign_is_skipped_and_its_plan_says_so(campaign):

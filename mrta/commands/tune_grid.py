@@ -11,6 +11,7 @@ are refused for both. Written::
 
     OUT/<policy>-<space>[-KEY=VALUE...]/cells.yaml        the index, updated after every cell
     OUT/<policy>-<space>[-KEY=VALUE...]/<cell>/           tuned.yaml, model.yaml, study.db
+    OUT/best.yaml      per cell, the folder of OUT that did best on the held-out seeds
 
 A campaign resumes: a cell whose ``tuned.yaml`` holds at least ``--trials`` finished trials on
 the same seeds and objective is skipped, and an unfinished one continues its study (its Optuna
@@ -32,7 +33,18 @@ import typer
 
 from mrta.app import UsageFailure, app, out_console, parse_params, parse_sets, user_errors
 
-__all__ = ["Target", "Campaign", "parse_grid", "parse_target", "plan", "run", "tune_grid_cmd"]
+__all__ = [
+    "BEST_FILE",
+    "Target",
+    "Campaign",
+    "best_per_cell",
+    "parse_grid",
+    "parse_target",
+    "plan",
+    "run",
+    "tune_grid_cmd",
+    "write_best",
+]
 
 MAX_CELLS = 1000
 
@@ -314,19 +326,79 @@ def run(campaign: Campaign, progress: bool = True, command: str | None = None) -
     return results
 
 
-def best_per_cell(campaign: Campaign, results: Mapping[tuple[str, str], Any]) -> dict[str, str]:
-    """Per cell, the target whose tuned parameters did best on the held-out (selection)
-    seeds (its tuned objective's mean; the objective's direction respected)."""
+#: per cell, the per-cell folder of OUT that did best on the held-out seeds (:func:`write_best`)
+BEST_FILE = "best.yaml"
+
+
+def best_per_cell(campaign: Campaign) -> dict[str, dict[str, Any]]:
+    """Per cell of the campaign, every per-cell folder of OUT tuned under the same scenario,
+    ``--set``, grid keys, held-out seeds and objective that holds the cell (this campaign's
+    targets and those other campaigns wrote), with its tuned parameters' held-out objective
+    mean, and the best of them (the objective's direction respected; a tie goes to the folder
+    name first in order): the baseline of the cell chosen on the selection seeds."""
+    from learning.tune import RESULT_FILE
+    from learning.tuned_file import read_tuned
+    from mrta.per_cell import INDEX_FILE, read_index
+    from mrta_env.config_errors import ConfigError
+
     sign = -1.0 if campaign.objective.minimize else 1.0
+    scores: dict[str, dict[str, float]] = {name: {} for name in campaign.names}
+    for index_file in sorted(campaign.out.glob(f"*/{INDEX_FILE}")):
+        folder = index_file.parent
+        try:
+            index = read_index(folder)
+        except ConfigError:
+            continue
+        if (index.scenario, index.set, sorted(index.keys)) != (
+            campaign.scenario, campaign.base, sorted(campaign.keys),
+        ):  # fmt: skip
+            continue
+        for entry in index.cells:
+            if entry.folder not in scores:
+                continue
+            try:
+                tuned = read_tuned(folder / entry.folder / RESULT_FILE)
+            except ConfigError:
+                continue
+            mean = (
+                tuned.heldout.tuned["objective"].mean
+                if "objective" in tuned.heldout.tuned
+                else None
+            )
+            if (
+                list(tuned.heldout_seeds) == campaign.heldout
+                and tuned.objective == campaign.objective.describe()
+                and mean is not None
+            ):
+                scores[entry.folder][folder.name] = float(mean)
     out = {}
-    for name in campaign.names:
-        scored = [
-            (sign * (results[(t.folder, name)]["heldout"]["tuned"]["objective"]["mean"] or 0.0),
-             t.folder)
-            for t in campaign.targets
-        ]  # fmt: skip
-        out[name] = max(scored)[1]
+    for name, by in scores.items():
+        ranked = sorted(by.items(), key=lambda kv: (-sign * kv[1], kv[0]))
+        out[name] = {"best": ranked[0][0] if ranked else None, "heldout": dict(ranked)}
     return out
+
+
+def write_best(campaign: Campaign) -> dict[str, dict[str, Any]]:
+    """Write ``OUT/best.yaml`` (:func:`best_per_cell`) atomically and return its cells."""
+    import yaml
+
+    from mrta_env.files import atomic_write_text
+
+    best = best_per_cell(campaign)
+    data = {
+        "objective": campaign.objective.describe(),
+        "heldout_seeds": list(campaign.heldout),
+        "scenario": campaign.scenario,
+        "set": campaign.base,
+        "cells": best,
+    }
+    text = (
+        "# Per cell, the per-cell folder whose tuned parameters did best on the held-out\n"
+        "# (selection) seeds, and each folder's held-out objective mean (`mrta tune-grid`).\n"
+        + yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
+    )
+    atomic_write_text(campaign.out / BEST_FILE, text)
+    return best
 
 
 @app.command("tune-grid")
@@ -402,7 +474,8 @@ def tune_grid_cmd(
         results = run(
             campaign, progress, "mrta tune-grid " + " ".join(shlex.quote(a) for a in sys.argv[2:])
         )
-    _print_results(campaign, results)
+        best = write_best(campaign)
+    _print_results(campaign, results, best)
 
 
 def _print_plan(campaign: Campaign, train_text: str, heldout_text: str) -> None:
@@ -425,7 +498,9 @@ def _print_plan(campaign: Campaign, train_text: str, heldout_text: str) -> None:
     out_console.print("\n".join(lines), highlight=False, soft_wrap=True)
 
 
-def _print_results(campaign: Campaign, results: Mapping[tuple[str, str], Any]) -> None:
+def _print_results(
+    campaign: Campaign, results: Mapping[tuple[str, str], Any], best: Mapping[str, Any]
+) -> None:
     lines = []
     for t in campaign.targets:
         lines.append(f"{campaign.out / t.folder}:")
@@ -437,7 +512,6 @@ def _print_results(campaign: Campaign, results: Mapping[tuple[str, str], Any]) -
                 f"{h['default']['objective']['mean']:.3f}, difference {d['mean']:+.3f}"
                 + (f" ± {d['ci95']:.3f}" if d["ci95"] is not None else "")
             )
-    best = best_per_cell(campaign, results)
-    lines.append("best on the held-out seeds, per cell:")
-    lines += [f"  {name:<50} {folder}" for name, folder in best.items()]
+    lines.append(f"best on the held-out seeds, per cell ({campaign.out / BEST_FILE}):")
+    lines += [f"  {name:<50} {b['best']}" for name, b in best.items()]
     out_console.print("\n".join(lines), highlight=False, soft_wrap=True)
