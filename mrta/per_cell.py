@@ -24,7 +24,8 @@ cell.
 on reading, :func:`learning.tuned_file.read_tuned`), with every file the tune wrote into the
 cell's folder (``model: OUT/<cell>/model.yaml``) named by its place inside ``FOLDER`` (so the
 folder can be moved or shipped), then the entry's own parameters (which may add parameters the
-tuned files do not set, never change one they do). The rows of ``results.csv`` carry those
+tuned files do not set, never change one they do). A ``tuned.yaml`` whose overrides give one of
+the index's keys another value than its cell's (a file copied from another cell) is refused. The rows of ``results.csv`` carry those
 parameters, and a ``per_cell`` column the folder (:mod:`mrta.grid`).
 """
 
@@ -201,6 +202,17 @@ def _cell_params(folder: Path, entry: CellEntry, policy: str) -> dict[str, Any]:
             f"tuned parameters {here / RESULT_FILE}",
             [("policy", tuned.policy, f"the index's policy, {policy!r}")],
         )
+    wrong = [
+        k
+        for k, v in entry.values.items()
+        if k in tuned.overrides and cell(tuned.overrides[k]) != cell(v)
+    ]
+    if wrong:
+        raise ConfigError(
+            f"tuned parameters {here / RESULT_FILE}",
+            [(f"overrides.{k}", tuned.overrides[k], f"the cell's value, {cell(entry.values[k])} "
+              "(the file was tuned for another cell)") for k in wrong],
+        )  # fmt: skip
     params = dict(tuned.params)
     for k, v in params.items():
         if isinstance(v, str) and v and Path(v).parent.name == entry.folder:

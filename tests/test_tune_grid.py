@@ -205,6 +205,19 @@ def test_a_folder_without_an_index_or_of_another_policy_is_refused(campaign, tmp
         Sweep(load(exp))
 
 
+def test_a_tuned_file_of_another_cell_is_refused(campaign, tmp_path):
+    import shutil
+
+    out, _ = campaign
+    copy = tmp_path / "tp"
+    shutil.copytree(out / "threshold_priority-main", copy)
+    shutil.copy(copy / CELLS[1] / "tuned.yaml", copy / CELLS[0] / "tuned.yaml")
+    exp = _experiment(out)
+    exp["policies"][1]["per_cell"] = str(copy)
+    with pytest.raises(ConfigError, match=r"policies\.1\.per_cell.*tuned for another cell"):
+        Sweep(load(exp))
+
+
 def load(data):
     from mrta.experiment import load_experiment
 
