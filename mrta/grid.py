@@ -206,7 +206,8 @@ def _variants(
                         missing.append(cell_text(values))
                         continue
                     for k, v in spec.params.items():
-                        if k in params and params[k] != v:
+                        known = any(e[0] == f"policies.{i}.{k}" for e in errors)
+                        if k in params and params[k] != v and not known:
                             errors.append(
                                 (f"policies.{i}.{k}", v,
                                  f"the per-cell tuned files set {k} ({name}: {params[k]!r}); "
