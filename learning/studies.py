@@ -56,8 +56,10 @@ __all__ = [
 
 #: seconds between trial heartbeats
 HEARTBEAT = 10
-#: a running trial silent for this long is stale (its process died)
-GRACE = 3 * HEARTBEAT
+#: a running trial silent for this long is stale (its process died); generous, because on a
+#: loaded machine a live trial's heartbeat can be late by tens of seconds (the trials of this
+#: machine's dead processes are failed at once anyway, by their process id)
+GRACE = 12 * HEARTBEAT
 #: the first bytes of every SQLite database file
 SQLITE_HEADER = b"SQLite format 3\x00"
 #: tries at opening a new database whose tables another process is creating
@@ -338,16 +340,24 @@ def optimize(
             raise _Surplus(f"the study already holds {before} of {target} trials")
         return objective(trial)
 
+    from optuna.exceptions import UpdateFinishedTrialError
+
     while (remaining := target - finished(study)) > 0:
         full[0] = False
-        study.optimize(
-            run,
-            n_trials=remaining,
-            callbacks=[MaxTrialsCallback(target, states=_states(FINISHED)), *callbacks],
-            catch=(_Surplus, *catch),
-            gc_after_trial=False,
-            show_progress_bar=progress_bar,
-        )
+        try:
+            study.optimize(
+                run,
+                n_trials=remaining,
+                callbacks=[MaxTrialsCallback(target, states=_states(FINISHED)), *callbacks],
+                catch=(_Surplus, *catch),
+                gc_after_trial=False,
+                show_progress_bar=progress_bar,
+            )
+        except UpdateFinishedTrialError:
+            # this process's trial was failed as stale by another while it still ran (its
+            # heartbeat late on a loaded machine); the storage's callback has queued its retry,
+            # so the search goes on and the count of finished trials stays exact
+            continue
         if not full[0]:
             return  # the target reached, or this process's trials spent
         _wait_for_places(study, target, poll)
