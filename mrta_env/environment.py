@@ -208,10 +208,10 @@ class MRTAParallelEnv(ParallelEnv):
         self._build_spaces()
         self.observation_spaces = dict.fromkeys(self.possible_agents, self._obs_space)
         self.action_spaces = dict.fromkeys(self.possible_agents, self._act_space)
-        self._obs_buf = np.zeros((self.n, self._obs_dim), np.float32)
-        self._mask_buf = np.zeros((self.n, self.K + 2), np.int8)
-        self._mask = self._mask_buf.copy()  # private: what step() validates against
+        self._mask = np.zeros((self.n, self.K + 2), np.int8)  # private: step() checks it
         self._public_mask = self._mask  # the copy handed out this step
+        self._flat = cfg.env.observation == "flat"
+        self._event = cfg.env.step_mode == "event"
         self.np_random, self._np_random_seed = seeding.np_random(None)
         #: the seed of the current episode: ``reset(seed=s)`` makes it ``s``; a reset without
         #: a seed draws the next one from :attr:`np_random`. Every random stream of the
@@ -221,6 +221,11 @@ class MRTAParallelEnv(ParallelEnv):
         self._renderer = None
         self._cap_max = max(g.load_capacity for g in cfg.robots)
         self._speed_max = max(g.speed for g in cfg.robots)
+        # read once (the config is frozen): a step reads them every time
+        self._rw = cfg.env.reward
+        self._strict = cfg.env.strict_actions
+        self._interval = cfg.env.decision_interval if self._event else 1
+        self._ticks = cfg.world.ticks
 
     # ------------------------------------------------------------------ spaces
 
@@ -272,11 +277,6 @@ class MRTAParallelEnv(ParallelEnv):
         else:  # the next episode of the generator (fixed by the last seed given)
             self.episode_seed = seed_from(self.np_random)
         self.world = World(self.config, EpisodeStreams(self.episode_seed))
-        w = self.world
-        self._obs_prm = np.zeros(ob.N_O)
-        self._obs_prm[[ob.OW, ob.OH, ob.ODX, ob.ODY]] = w.width, w.height, *w.depot
-        self._obs_prm[ob.ODIAG] = float(np.hypot(w.width, w.height))
-        self._obs_prm[ob.OCAPMAX], self._obs_prm[ob.OSPEEDMAX] = self._cap_max, self._speed_max
         self.agents = list(self.possible_agents)
         self._cycles = 0
         self._delivered = 0
@@ -285,7 +285,7 @@ class MRTAParallelEnv(ParallelEnv):
         self._distance = 0.0
         needs = self.world.take_decision_flags()
         obs = self._observations()
-        infos = self._infos(needs, 0, np.zeros(self.n, np.int64))
+        infos = self._infos(needs, 0, [0] * self.n)
         if self.render_mode == "human":
             self.render()
         return obs, infos
@@ -296,6 +296,72 @@ class MRTAParallelEnv(ParallelEnv):
         world = self.world
         if not isinstance(actions, dict):
             raise TypeError(f"actions must be a dict agent -> action, got {type(actions).__name__}")
+        index = self.agent_index
+        # every agent lives until the episode ends, so the live agents are all of them
+        if len(self.agents) != self.n or actions.keys() != index.keys():
+            self._check_keys(actions)
+        mask = self._mask  # the env's own, never the copy handed out (the world has not moved)
+        invalid = [0] * self.n
+        K = self.K
+        robots: list[int] = []  # validated first, applied after: all or nothing
+        slots: list[int] = []
+        for agent, action in actions.items():
+            if type(action) is int:
+                if action == 0:
+                    continue  # keep: the common case
+                a = action
+            else:
+                a = _as_int(action)
+                if a is None:
+                    i = index[agent]
+                    raise ValueError(
+                        f"invalid action {reprlib.repr(action)} ({type(action).__name__}) for "
+                        f"agent {agent!r}: it is not an integer; actions are integers in "
+                        f"0..{K + 1} (int, numpy or torch integer scalar; valid now: "
+                        f"{reprlib.repr(np.flatnonzero(mask[i]).tolist())}); nothing was applied"
+                    )
+            i = index[agent]
+            if not (0 <= a < K + 2) or not mask[i, a]:
+                if self._strict:
+                    why = f"is outside 0..{K + 1}" if not (0 <= a < K + 2) else "is masked now"
+                    raise ValueError(
+                        f"invalid action {reprlib.repr(action)} for agent {agent!r}: it {why} "
+                        f"(valid now: {reprlib.repr(np.flatnonzero(mask[i]).tolist())}); "
+                        "nothing was applied"
+                    )
+                invalid[i] = 1
+                continue
+            if a != 0:
+                robots.append(i)
+                slots.append(a - 1 if a <= K else -1)  # K + 1: release
+        if robots:
+            world._assign_many(np.array(robots, dtype=np.int64), np.array(slots, dtype=np.int64))
+            world.record_coalitions()
+        elapsed = world.run(self._interval, stop_on_event=self._event)
+        if world.had_event:
+            world.record_coalitions()
+        self._cycles += 1
+        obs = self._observations()
+        reward = self._reward()
+        needs = world.take_decision_flags()
+        terminated = world.done
+        truncated = world.tick >= self._ticks or (
+            self.max_cycles is not None and self._cycles >= self.max_cycles
+        )
+        infos = self._infos(needs, elapsed, invalid)
+        agents = self.agents
+        rewards = dict.fromkeys(agents, reward)
+        terms = dict.fromkeys(agents, terminated)
+        truncs = dict.fromkeys(agents, bool(truncated and not terminated))
+        if terminated or truncated:
+            self.agents = []
+        if self.render_mode == "human":
+            self.render()
+        return obs, rewards, terms, truncs, infos
+
+    def _check_keys(self, actions: dict[str, Any]) -> None:
+        """Raise :class:`AgentKeyError` for unknown agents in ``actions``, then for live
+        agents missing from it."""
         unknown = [a for a in actions if a not in self.agent_index or a not in self.agents]
         if unknown:
             raise AgentKeyError(
@@ -307,119 +373,59 @@ class MRTAParallelEnv(ParallelEnv):
             raise AgentKeyError(
                 f"actions are missing for agent(s) {missing!r}; every live agent acts"
             )
-        mask = self._mask  # the env's own, never the copy handed out (the world has not moved)
-        invalid = np.zeros(self.n, np.int64)
-        strict = self.config.env.strict_actions
-        K = self.K
-        moves: list[tuple[int, int]] = []  # validated first, applied after: all or nothing
-        for agent, action in actions.items():
-            if type(action) is int and action == 0:
-                continue  # keep: the common case
-            i = self.agent_index[agent]
-            a = _as_int(action)
-            if a is None:
-                raise ValueError(
-                    f"invalid action {reprlib.repr(action)} ({type(action).__name__}) for agent "
-                    f"{agent!r}: it is not an integer; actions are integers in 0..{K + 1} (int, "
-                    f"numpy or torch integer scalar; valid now: "
-                    f"{reprlib.repr(np.flatnonzero(mask[i]).tolist())}); nothing was applied"
-                )
-            if not (0 <= a < K + 2) or not mask[i, a]:
-                if strict:
-                    why = f"is outside 0..{K + 1}" if not (0 <= a < K + 2) else "is masked now"
-                    raise ValueError(
-                        f"invalid action {reprlib.repr(action)} for agent {agent!r}: it {why} "
-                        f"(valid now: {reprlib.repr(np.flatnonzero(mask[i]).tolist())}); "
-                        "nothing was applied"
-                    )
-                invalid[i] = 1
-                continue
-            if a != 0:
-                moves.append((i, a - 1 if a <= K else -1))
-        for i, slot in moves:
-            world.assign(i, slot)
-        assigned = bool(moves)
-        if assigned:
-            world.record_coalitions()
-        event = self.config.env.step_mode == "event"
-        elapsed = world.run(self.config.env.decision_interval if event else 1, stop_on_event=event)
-        if world.had_event:
-            world.record_coalitions()
-        self._cycles += 1
-        reward = self._reward()
-        needs = world.take_decision_flags()
-        terminated = world.done
-        truncated = world.tick >= self.config.world.ticks or (
-            self.max_cycles is not None and self._cycles >= self.max_cycles
-        )
-        obs = self._observations()
-        infos = self._infos(needs, elapsed, invalid)
-        agents = self.agents
-        rewards = {a: reward for a in agents}
-        terms = {a: terminated for a in agents}
-        truncs = {a: bool(truncated and not terminated) for a in agents}
-        if terminated or truncated:
-            self.agents = []
-        if self.render_mode == "human":
-            self.render()
-        return obs, rewards, terms, truncs, infos
 
     def _reward(self) -> float:
-        r = self.config.env.reward
+        """The team reward of the step just run (the weight delivered as the last
+        observations counted it)."""
+        r = self._rw
         world = self.world
         assert world is not None, "reset() first"
-        delivered = world.weight_delivered
-        dist = world.total_distance()
-        total = r.weight * (delivered - self._delivered) - r.distance * (dist - self._distance)
+        delivered = self._delivered_now
+        total = r.weight * (delivered - self._delivered)
+        if r.distance:  # else 0 * Δ(distance) = 0 exactly: the distance is not summed
+            dist = world.total_distance()
+            total -= r.distance * (dist - self._distance)
+            self._distance = dist
         if r.missed_penalty:
             total -= r.missed_penalty * len(world.deadlines_passed(self._reward_tick))
         self._reward_tick = world.tick
-        for rec in world.task_records[self._n_records :]:
-            ratio = rec.lateness_ratio
-            if ratio is None:
-                continue
-            if ratio <= 0:
-                total += r.on_time_bonus * rec.priority
-            else:
-                total -= r.late_penalty * rec.priority * ratio
-        self._delivered, self._distance = delivered, dist
-        self._n_records = len(world.task_records)
+        records = world.task_records
+        if len(records) > self._n_records:
+            for rec in records[self._n_records :]:
+                ratio = rec.lateness_ratio
+                if ratio is None:
+                    continue
+                if ratio <= 0:
+                    total += r.on_time_bonus * rec.priority
+                else:
+                    total -= r.late_penalty * rec.priority * ratio
+            self._n_records = len(records)
+        self._delivered = delivered
         return float(total)
 
     # ------------------------------------------------------------------ observations
 
     def _observations(self) -> dict[str, Any]:
-        world = self.world
-        prm = self._obs_prm
-        prm[ob.OTIME] = world.tick / self.config.world.ticks
-        prm[ob.ONOW] = world.tick
-        world.observe(prm, self.M, self._obs_buf, self._mask_buf)
-        obs = self._obs_buf.copy()
-        self._mask = self._mask_buf.copy()  # private: step() validates against it
-        mask = self._public_mask = self._mask.copy()  # handed out: clients may edit it
-        if self.config.env.observation == "flat":
+        obs, mask, self._delivered_now = self.world.observations(self.M)
+        self._mask = mask  # private: step() validates against it
+        mask = self._public_mask = mask.copy()  # handed out: clients may edit it
+        # the live agents are every agent (rows in order) or, after the end, none
+        if self._flat:
             flat = np.concatenate([obs, mask.astype(np.float32)], axis=1)
-            return {a: flat[i] for i, a in enumerate(self.agents)}
-        return {
-            a: {"observation": obs[i], "action_mask": mask[i]} for i, a in enumerate(self.agents)
-        }
+            return dict(zip(self.agents, flat, strict=False))
+        rows = zip(self.agents, obs, mask, strict=False)
+        return {a: {"observation": o, "action_mask": m} for a, o, m in rows}
 
-    def _infos(self, needs: np.ndarray, elapsed: int, invalid: np.ndarray) -> dict[str, dict]:
+    def _infos(self, needs: np.ndarray, elapsed: int, invalid: list[int]) -> dict[str, dict]:
         tick = self.world.tick
+        elapsed = int(elapsed)
         infos = {
-            a: {
-                "elapsed_ticks": int(elapsed),
-                "needs_decision": bool(needs[i]),
-                "invalid_action": int(invalid[i]),
-                "tick": tick,
-            }
-            for i, a in enumerate(self.possible_agents)
-            if a in self.agents
+            a: {"elapsed_ticks": elapsed, "needs_decision": nd, "invalid_action": bad, "tick": tick}
+            for a, nd, bad in zip(self.agents, needs.tolist(), invalid, strict=False)
         }
-        if self.config.env.observation == "flat":  # PettingZoo's place for a flat env's mask
-            mask = self._public_mask
-            for a, info in infos.items():
-                info["action_mask"] = mask[self.agent_index[a]]
+        if self._flat:  # PettingZoo's place for a flat env's mask
+            for info, m in zip(infos.values(), self._public_mask, strict=False):
+                info["action_mask"] = m
         return infos
 
     def state(self) -> np.ndarray:

@@ -38,6 +38,10 @@ __all__ = [
     "EV_SEEN",
     "tick",
     "tables_fingerprint",
+    "assign_robots",
+    "count_coalitions",
+    "take_flags",
+    "delivered_at_objects",
 ]
 
 
@@ -514,6 +518,51 @@ def _clip(vx: float, vy: float, V: float, vmax: float):
     return vx, vy
 
 
+#: up to this many task slots avoid-static looks at every object; above, only at those in
+#: a window around the robot (:func:`_static_candidates`)
+STATIC_SCAN = 8
+
+
+@njit(cache=True)
+def _static_candidates(
+    x: float,
+    y: float,
+    reach: float,
+    TF: np.ndarray,
+    by_x: np.ndarray,
+    xs: np.ndarray,
+    cand: np.ndarray,
+) -> int:
+    """The task slots whose object may lie within avoid-static range of a robot at (x, y),
+    into ``cand``, in increasing slot order (the order the schema sums them in); returns
+    how many. ``reach`` bounds the centre-to-centre distance along either axis of any object
+    in range (range + robot radius + the object's half side, plus a margin), so every
+    object in range is listed and the sum is the one over all objects, bit for bit.
+
+    With at most :data:`STATIC_SCAN` slots, every slot; else the slots whose centre lies
+    within ``reach`` along x (a binary search in ``xs``, the centres' x sorted, ``by_x``
+    their slots) and along y, then sorted."""
+    K = TF.shape[0]
+    if K <= STATIC_SCAN:
+        for kk in range(K):
+            cand[kk] = kk
+        return K
+    lo = np.searchsorted(xs, x - reach, side="left")
+    hi = np.searchsorted(xs, x + reach, side="right")
+    m = 0
+    for t in range(lo, hi):
+        kk = by_x[t]
+        if abs(TF[kk, TaskFloat.Y] - y) <= reach:
+            # insertion in slot order (a handful of objects lie this near)
+            p = m
+            while p > 0 and cand[p - 1] > kk:
+                cand[p] = cand[p - 1]
+                p -= 1
+            cand[p] = kk
+            m += 1
+    return m
+
+
 @njit(cache=True)
 def _motor_schemas(
     RF: np.ndarray,
@@ -551,6 +600,18 @@ def _motor_schemas(
     trap_d, window = P[Param.TRAP_DISTANCE], P[Param.TRAP_WINDOW]
     escape_after, escape_gain = P[Param.ESCAPE_AFTER], P[Param.ESCAPE_GAIN]
     ncx, ncy = grid_head.shape[0], grid_head.shape[1]
+    # avoid-static looks at the objects near a robot only (_static_candidates)
+    K = TF.shape[0]
+    cand = np.empty(K, dtype=np.int64)
+    by_x = np.empty(0, dtype=np.int64)
+    xs = np.empty(0)
+    s_max = 0.0
+    if solid_tasks and avs > 0.0:
+        for kk in range(K):
+            s_max = max(s_max, TF[kk, TaskFloat.SIZE])
+        if K > STATIC_SCAN:
+            by_x = np.argsort(TF[:, TaskFloat.X], kind="mergesort")
+            xs = TF[by_x, TaskFloat.X]
     for i in range(RF.shape[0]):
         x, y, r = RF[i, RobotFloat.X], RF[i, RobotFloat.Y], RF[i, RobotFloat.RADIUS]
         st = RI[i, RobotInt.STATUS]
@@ -657,7 +718,9 @@ def _motor_schemas(
             vx, vy = _avoid_walls(x, y, r, W, H, avs, avs_range, vx, vy)
             if solid_tasks:
                 left = RI[i, RobotInt.LOAD_SLOT] if to_depot else -1
-                for kk in range(TF.shape[0]):
+                m = _static_candidates(x, y, avs_range + r + s_max + 1.0, TF, by_x, xs, cand)
+                for c in range(m):
+                    kk = cand[c]
                     if kk == target_task or kk == left or TI[kk, TaskInt.ACTIVE] == 0:
                         continue
                     ox, oy = TF[kk, TaskFloat.X], TF[kk, TaskFloat.Y]
@@ -723,3 +786,68 @@ def tick(
     ev |= _advance_states(RF, RI, TF, TI, P, F[Flag.FINISH_ON_REACH], now)
     _motor_schemas(RF, RI, TF, TI, P, F, vel_out, wander, wander_ptr, grid_head, grid_next, now)
     return ev
+
+
+# ------------------------------------------------------------------- 5. between ticks
+# what the world does between ticks for the env, in one call each instead of a handful of
+# numpy operations on small arrays (each costs about a microsecond at 10 robots)
+
+
+@njit(cache=True)
+def assign_robots(RI: np.ndarray, robots: np.ndarray, slots: np.ndarray) -> None:
+    """``World.assign(robots[j], slots[j])`` for every ``j`` in order (the same transitions:
+    a robot already serving the slot is left alone; one released while carrying weight
+    delivers it first)."""
+    for j in range(robots.shape[0]):
+        i, slot = robots[j], slots[j]
+        if RI[i, RobotInt.TASK] == slot:
+            continue
+        st = RI[i, RobotInt.STATUS]
+        RI[i, RobotInt.TASK] = slot
+        if slot < 0:
+            if st == Status.TO_TASK or (st == Status.LOADING and RI[i, RobotInt.LOAD] == 0):
+                RI[i, RobotInt.STATUS] = Status.IDLE
+            elif st == Status.LOADING:
+                RI[i, RobotInt.STATUS] = Status.TO_DEPOT
+        elif st == Status.IDLE:
+            RI[i, RobotInt.STATUS] = Status.TO_TASK
+        elif st == Status.LOADING and RI[i, RobotInt.LOAD_SLOT] != slot:
+            RI[i, RobotInt.STATUS] = Status.TO_DEPOT if RI[i, RobotInt.LOAD] > 0 else Status.TO_TASK
+
+
+@njit(cache=True)
+def count_coalitions(
+    RI: np.ndarray, sizes: np.ndarray, last: np.ndarray, changed: np.ndarray
+) -> int:
+    """Each slot's number of assigned robots into ``sizes`` (K,), and the slots where it
+    differs from ``last`` into ``changed`` (K,), in increasing order; returns how many."""
+    sizes[:] = 0
+    for i in range(RI.shape[0]):
+        k = RI[i, RobotInt.TASK]
+        if k >= 0:
+            sizes[k] += 1
+    m = 0
+    for k in range(sizes.shape[0]):
+        if sizes[k] != last[k]:
+            changed[m] = k
+            m += 1
+    return m
+
+
+@njit(cache=True)
+def take_flags(RI: np.ndarray, needs: np.ndarray) -> None:
+    """The decision flags into ``needs`` (n,) bool, clearing them."""
+    for i in range(RI.shape[0]):
+        needs[i] = RI[i, RobotInt.NEEDS_DECISION] != 0
+        RI[i, RobotInt.NEEDS_DECISION] = 0
+
+
+@njit(cache=True)
+def delivered_at_objects(TI: np.ndarray) -> int:
+    """The weight delivered from the objects present now (the finished ones are counted
+    apart)."""
+    total = 0
+    for k in range(TI.shape[0]):
+        if TI[k, TaskInt.ACTIVE] == 1:
+            total += TI[k, TaskInt.DELIVERED]
+    return total

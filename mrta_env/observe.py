@@ -59,6 +59,7 @@ __all__ = [
     "state_bounds",
     "state_vector",
     "observe",
+    "observe_counted",
 ]
 
 K_SIZED = "K"
@@ -338,6 +339,35 @@ def observe(
         for k in range(K):
             f = base + N_TASK * k + T_DEADLINE
             o[f] = min(max(o[f], -1.0), 1.0)
+
+
+@njit(cache=True)
+def observe_counted(
+    RF: np.ndarray,
+    RI: np.ndarray,
+    TF: np.ndarray,
+    TI: np.ndarray,
+    known: np.ndarray,
+    prm: np.ndarray,
+    M: int,
+    obs: np.ndarray,
+    mask: np.ndarray,
+    coalition: np.ndarray,
+) -> int:
+    """:func:`observe` with the coalition sizes counted first, into ``coalition`` (K,) int64,
+    in the same call; returns the weight delivered from the objects present now (what
+    ``World.weight_delivered`` adds to the finished tasks' weight)."""
+    coalition[:] = 0
+    for i in range(RI.shape[0]):
+        k = RI[i, RobotInt.TASK]
+        if k >= 0:
+            coalition[k] += 1
+    observe(RF, RI, TF, TI, known, coalition, prm, M, obs, mask)
+    delivered = 0
+    for k in range(TI.shape[0]):
+        if TI[k, TaskInt.ACTIVE] == 1:
+            delivered += TI[k, TaskInt.DELIVERED]
+    return delivered
 
 
 @njit(cache=True)

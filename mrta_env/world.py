@@ -55,6 +55,27 @@ def _compiled_tick(args: tuple) -> object:
     return kn.tick.compile(tuple(numba.typeof(a) for a in args))
 
 
+#: the compiled entry points of the between-tick helpers (:func:`_entry`), by function
+_ENTRIES: dict = {}
+
+
+def _entry(fn: object, args: tuple) -> object:
+    """``fn`` (a numba function of :mod:`mrta_env.kernel` or :mod:`mrta_env.observe`)
+    compiled for the types of ``args``, to be called without numba's dispatcher (about
+    0.2 µs a call, where the helpers themselves cost less). Only for helpers the world calls
+    with its own arrays, whose types never change (a compiled entry point does not check
+    them): one entry per function and process."""
+    e = _ENTRIES.get(fn)
+    if e is None:
+        import numba
+
+        # under NUMBA_DISABLE_JIT the helper runs as Python
+        compile_ = getattr(fn, "compile", None)
+        e = fn if compile_ is None else compile_(tuple(numba.typeof(a) for a in args))
+        _ENTRIES[fn] = e
+    return e
+
+
 __all__ = ["World"]
 
 _WANDER_POOL = 1024
@@ -219,6 +240,7 @@ class World:
         self._renew_noise()
         self.physics.build(self.positions, self.task_positions, keep_velocity=False)
         self._last_coalition = np.zeros(self.K, dtype=np.int64)
+        self._changed = np.zeros(self.K, dtype=np.int64)  # record_coalitions' scratch
         self._log: list[tuple] = []
         self._checkpoint: dict | None = None
         self._rebuilt = 0  # tick of the last rebuild of the space
@@ -391,6 +413,13 @@ class World:
             elif st == _LOADING and ri[_LOAD_SLOT] != slot:
                 ri[_STATUS] = _TO_DEPOT if ri[_LOAD] > 0 else _TO_TASK
 
+    def _assign_many(self, robots: np.ndarray, slots: np.ndarray) -> None:
+        """:meth:`assign` ``(robots[j], slots[j])`` for every ``j`` in order, in one call;
+        ``robots`` and ``slots`` are int64 arrays already checked (robots in ``0..n-1``,
+        slots in ``-1..K-1``): the env's validated actions."""
+        self._log.append(("_assign_many", robots, slots))
+        _entry(kn.assign_robots, (self.RI, robots, slots))(self.RI, robots, slots)
+
     def place(
         self,
         robots: dict[int, tuple[float, float]] | None = None,
@@ -459,17 +488,22 @@ class World:
     def record_coalitions(self) -> None:
         """Log the coalition size of every task whose number of assigned robots changed."""
         self._log.append(("record_coalitions",))
-        a = self.RI[:, RobotInt.TASK]
-        sizes = np.bincount(a[a >= 0], minlength=self.K)
-        for k in np.flatnonzero(sizes != self._last_coalition):
-            rec = self.current[k]
-            if rec is not None:
-                rec.coalition.append((self.tick, int(sizes[k])))
+        args = (self.RI, np.empty(self.K, np.int64), self._last_coalition, self._changed)
+        m = _entry(kn.count_coalitions, args)(*args)
+        sizes = args[1]
+        if m:
+            for k in self._changed[:m].tolist():
+                rec = self.current[k]
+                if rec is not None:
+                    rec.coalition.append((self.tick, int(sizes[k])))
         self._last_coalition = sizes
 
     def coalition_sizes(self) -> np.ndarray:
-        a = self.RI[:, RobotInt.TASK]
-        return np.bincount(a[a >= 0], minlength=self.K)
+        """``(K,)`` int64: the number of robots assigned to each task slot."""
+        sizes = np.empty(self.K, dtype=np.int64)
+        args = (self.RI, sizes, sizes, self._changed)
+        _entry(kn.count_coalitions, args)(*args)
+        return sizes
 
     # ------------------------------------------------------------------ communication
 
@@ -612,8 +646,8 @@ class World:
         """``(n,)`` bool: which robots need a decision (freed, or saw a new task) since the
         flags were last taken; clears them."""
         self._log.append(("take_decision_flags",))
-        needs = self.RI[:, RobotInt.NEEDS_DECISION].astype(bool)
-        self.RI[:, RobotInt.NEEDS_DECISION] = 0
+        needs = np.empty(self.n, dtype=np.bool_)
+        _entry(kn.take_flags, (self.RI, needs))(self.RI, needs)
         return needs
 
     def total_distance(self) -> float:
@@ -626,6 +660,28 @@ class World:
             self.RF, self.RI, self.TF, self.TI, self.known, self.coalition_sizes(), prm,
             nearby, obs, mask,
         )  # fmt: skip
+
+    def observations(self, nearby: int) -> tuple[np.ndarray, np.ndarray, int]:
+        """Every robot's observation ``(n, D)`` float32 and action mask ``(n, K + 2)`` int8,
+        in fresh arrays, with ``nearby`` robots listed (:func:`observe.observe_counted`: the
+        env's observations, the arena normalised as :func:`observe.observe` says), and
+        :attr:`weight_delivered`, all in one pass."""
+        prm = self.__dict__.get("_obs_prm")
+        if prm is None:
+            prm = self._obs_prm = np.zeros(ob.N_O)
+            prm[[ob.OW, ob.OH, ob.ODX, ob.ODY]] = self.width, self.height, *self.depot
+            prm[ob.ODIAG] = float(np.hypot(self.width, self.height))
+            prm[ob.OCAPMAX] = max(g.load_capacity for g in self.cfg.robots)
+            prm[ob.OSPEEDMAX] = max(g.speed for g in self.cfg.robots)
+        prm[ob.OTIME] = self.tick / self.cfg.world.ticks
+        prm[ob.ONOW] = self.tick
+        M = int(nearby)
+        obs = np.empty((self.n, ob.obs_dim(self.K, M)), dtype=np.float32)
+        mask = np.empty((self.n, self.K + 2), dtype=np.int8)
+        sizes = np.empty(self.K, dtype=np.int64)
+        args = (self.RF, self.RI, self.TF, self.TI, self.known, prm, M, obs, mask, sizes)
+        delivered = _entry(ob.observe_counted, args)(*args)
+        return obs, mask, self._delivered_done + int(delivered)
 
     def state_vector(self, speed_max: float) -> np.ndarray:
         """The global state for centralised critics (layout: :data:`observe.STATE_ROBOT`,
@@ -654,8 +710,8 @@ class World:
 
     @property
     def weight_delivered(self) -> int:
-        partial = int(self.TI[self.TI[:, TaskInt.ACTIVE] == 1, TaskInt.DELIVERED].sum())
-        return self._delivered_done + partial
+        partial = _entry(kn.delivered_at_objects, (self.TI,))(self.TI)
+        return self._delivered_done + int(partial)
 
     @property
     def weight_carried(self) -> int:

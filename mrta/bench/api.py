@@ -8,6 +8,8 @@ import importlib
 import time
 from typing import Any
 
+import numpy as np
+
 from mrta.bench.common import fmt, progress_bar, split, yes
 
 __all__ = ["KEY", "TITLE", "API_TARGET", "MPE_MODULES", "run", "bench_api", "report_rows"]
@@ -19,35 +21,53 @@ API_TARGET = 3.0
 
 
 class _OursStepper:
-    """``mrta_env.parallel_env("deadline")`` in tick mode, stepped with all-keep actions after
-    one ``greedy_nearest`` assignment at every reset."""
+    """``mrta_env.parallel_env("deadline")`` in tick mode, stepped with random valid actions.
 
-    def __init__(self, seed: int = 0):
-        import baselines
+    The uniform numbers are drawn up front (``steps`` x n, seeded); at each step robot
+    ``i``'s number ``u`` picks action ``valid[floor(u * len(valid))]`` among the values its
+    last ``action_mask`` marks valid (keep, release and every open known task). The clock
+    runs only while the env steps or resets: drawing and mapping are not timed, as MPE2's
+    sampling is not."""
+
+    def __init__(self, steps: int, seed: int = 0):
         import mrta_env
 
         self.env = mrta_env.parallel_env("deadline", **{"env.step_mode": "tick"})
-        self.policy = baselines.make("greedy_nearest")
-        self.keep = {a: 0 for a in self.env.possible_agents}
+        self.uniform = np.random.default_rng(seed).random((steps, self.env.n))
+        self.ptr = 0
         self.seed = seed
         self.resets = 0
+        self.moves = 0  # actions other than keep
         self._reset()
 
     def _reset(self) -> None:
-        self.env.reset(seed=self.seed + self.resets)
-        self.policy.reset(self.env)
-        self.env.step(self.policy.act(self.env))
+        self.obs, _ = self.env.reset(seed=self.seed + self.resets)
         self.resets += 1
 
+    def _actions(self) -> dict[str, int]:
+        """This step's random valid actions, from the masks of the last observations."""
+        u = self.uniform[self.ptr % len(self.uniform)]
+        self.ptr += 1
+        out = {}
+        for j, (agent, o) in enumerate(self.obs.items()):
+            valid = np.flatnonzero(o["action_mask"])
+            out[agent] = int(valid[int(u[j] * len(valid))])
+        self.moves += sum(1 for a in out.values() if a)
+        return out
+
     def run(self, steps: int) -> float:
-        """Step ``steps`` times; returns the seconds it took (resets included)."""
-        env, keep = self.env, self.keep
-        t0 = time.perf_counter()
+        """Step ``steps`` times; returns the seconds the env spent stepping (resets
+        included)."""
+        env, clock = self.env, time.perf_counter
+        spent = 0.0
         for _ in range(steps):
-            env.step(keep)
+            actions = self._actions()
+            t0 = clock()
+            self.obs = env.step(actions)[0]
             if not env.agents:
                 self._reset()
-        return time.perf_counter() - t0
+            spent += clock() - t0
+        return spent
 
 
 #: MPE2's simple_spread, newest name first (mpe2 1.2 renamed v3 to v4)
@@ -100,7 +120,7 @@ def _measure_api(
 ) -> dict[str, Any]:
     """Steps/s of our ParallelEnv and of MPE2's simple_spread, in interleaved rounds (ours,
     then MPE2, ``rounds`` times) so that load from other processes hits both alike."""
-    ours = _OursStepper()
+    ours = _OursStepper(steps + warmup)
     ours.run(warmup)
     try:
         mpe: _MPEStepper | None = _MPEStepper(steps + warmup)
@@ -121,7 +141,8 @@ def _measure_api(
             ratios.append(b / a)
     done = sum(chunks)
     out: dict[str, Any] = {
-        "ours": "mrta_env.parallel_env('deadline', env.step_mode='tick'), 10 robots, all-keep actions",
+        "ours": "mrta_env.parallel_env('deadline', env.step_mode='tick'), 10 robots, random "
+        "valid actions (uniform numbers drawn up front, mapped to the action mask untimed)",
         "reference": f"mpe2 {mpe.name if mpe else 'simple_spread'}.parallel_env(N=3), random "
         "actions sampled up front",
         "mpe_module": mpe.name if mpe else None,
@@ -129,6 +150,7 @@ def _measure_api(
         "rounds": len(chunks),
         "ours_steps_per_s": done / t_ours,
         "ours_resets": ours.resets - 1,
+        "ours_moves_per_step": ours.moves / (ours.ptr or 1),
         "target": API_TARGET,
     }
     if mpe is None:
