@@ -539,14 +539,8 @@ def _static_candidates(
     in range (range + robot radius + the object's half side, plus a margin), so every
     object in range is listed and the sum is the one over all objects, bit for bit.
 
-    With at most :data:`STATIC_SCAN` slots, every slot; else the slots whose centre lies
-    within ``reach`` along x (a binary search in ``xs``, the centres' x sorted, ``by_x``
-    their slots) and along y, then sorted."""
-    K = TF.shape[0]
-    if K <= STATIC_SCAN:
-        for kk in range(K):
-            cand[kk] = kk
-        return K
+    The slots whose centre lies within ``reach`` along x (a binary search in ``xs``, the
+    centres' x sorted, ``by_x`` their slots) and along y, in slot order."""
     lo = np.searchsorted(xs, x - reach, side="left")
     hi = np.searchsorted(xs, x + reach, side="right")
     m = 0
@@ -600,18 +594,21 @@ def _motor_schemas(
     trap_d, window = P[Param.TRAP_DISTANCE], P[Param.TRAP_WINDOW]
     escape_after, escape_gain = P[Param.ESCAPE_AFTER], P[Param.ESCAPE_GAIN]
     ncx, ncy = grid_head.shape[0], grid_head.shape[1]
-    # avoid-static looks at the objects near a robot only (_static_candidates)
+    # above STATIC_SCAN slots avoid-static looks at the objects near a robot only
+    # (_static_candidates); at or below, at every slot, with nothing allocated
     K = TF.shape[0]
-    cand = np.empty(K, dtype=np.int64)
-    by_x = np.empty(0, dtype=np.int64)
-    xs = np.empty(0)
+    windowed = solid_tasks and avs > 0.0 and K > STATIC_SCAN
     s_max = 0.0
-    if solid_tasks and avs > 0.0:
+    if windowed:
         for kk in range(K):
             s_max = max(s_max, TF[kk, TaskFloat.SIZE])
-        if K > STATIC_SCAN:
-            by_x = np.argsort(TF[:, TaskFloat.X], kind="mergesort")
-            xs = TF[by_x, TaskFloat.X]
+        by_x = np.argsort(TF[:, TaskFloat.X], kind="mergesort")
+        xs = TF[by_x, TaskFloat.X]
+        cand = np.empty(K, dtype=np.int64)
+    else:  # empty views: no allocation
+        by_x = grid_next[:0]
+        xs = P[:0]
+        cand = grid_next[:0]
     for i in range(RF.shape[0]):
         x, y, r = RF[i, RobotFloat.X], RF[i, RobotFloat.Y], RF[i, RobotFloat.RADIUS]
         st = RI[i, RobotInt.STATUS]
@@ -718,9 +715,12 @@ def _motor_schemas(
             vx, vy = _avoid_walls(x, y, r, W, H, avs, avs_range, vx, vy)
             if solid_tasks:
                 left = RI[i, RobotInt.LOAD_SLOT] if to_depot else -1
-                m = _static_candidates(x, y, avs_range + r + s_max + 1.0, TF, by_x, xs, cand)
+                m = K
+                if windowed:
+                    reach = avs_range + r + s_max + 1.0
+                    m = _static_candidates(x, y, reach, TF, by_x, xs, cand)
                 for c in range(m):
-                    kk = cand[c]
+                    kk = cand[c] if windowed else c
                     if kk == target_task or kk == left or TI[kk, TaskInt.ACTIVE] == 0:
                         continue
                     ox, oy = TF[kk, TaskFloat.X], TF[kk, TaskFloat.Y]

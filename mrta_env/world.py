@@ -142,6 +142,15 @@ class World:
         #: ``space.step`` (the physics floor) in :attr:`physics_ns`
         self.physics_timer = None
         self.physics_ns = 0
+        #: set to ``time.perf_counter_ns`` (it then times the physics too), this also
+        #: accumulates where the rest of a tick goes, at the cost of four clock reads a
+        #: tick: the kernel call in :attr:`kernel_ns`, the periodic space rebuild (and
+        #: checkpoint) in :attr:`rebuild_ns`, the handling of finished tasks and shared
+        #: knowledge in :attr:`events_ns`
+        self.parts_timer = None
+        self.kernel_ns = 0
+        self.rebuild_ns = 0
+        self.events_ns = 0
 
         # --- robots ---
         n = self.n
@@ -201,6 +210,7 @@ class World:
         F[Flag.SOLID_TASKS] = self.kind.solid
         # limited communication and tasks found by sensing: knowledge travels every tick
         self._share_each_tick = w.comm_range is not None and not w.known_tasks
+        self._explore = not w.known_tasks  # only exploring robots draw waypoints
         self.P, self.F = P, F
         self.grid_head = np.full(
             (max(1, math.ceil(self.width / cell)), max(1, math.ceil(self.height / cell))),
@@ -565,15 +575,18 @@ class World:
             tick_fn = self._tick_fn = _compiled_tick(
                 (RF, RI, TF, TI, known, P, F, body_pos, 2, vel, wander, wptr, gh, gn, self.tick)
             )
-        timer = self.physics_timer
+        parts = self.parts_timer
+        timer = self.physics_timer if parts is None else parts
         step = physics.step if physics.space is not None else None
         share = self._share_each_tick
+        explore = self._explore
         tick = self.tick
         logged = tick  # ticks from here on go into the log (a rebuild starts a new one)
         carried = False  # whether this call had seen an event when its logged part began
         self.had_event = False
         while tick < end:
             if tick % REBUILD_PERIOD == 0 and step is not None and self._rebuilt < tick:
+                t0 = 0 if parts is None else parts()
                 if tick > logged:
                     self._log.append(("_replay_ticks", tick - logged, carried))
                 RF[:, RobotFloat.X] = body_pos[0 : 2 * self.n : 2]
@@ -584,11 +597,22 @@ class World:
                     self._take_checkpoint()
                 logged, carried = tick, self.had_event
                 vel, body_pos, step = physics.vel, physics.body_pos, physics.step
+                if parts is not None:
+                    self.rebuild_ns += parts() - t0
             if tick % noise_period == 0:
                 self._renew_noise()
-            if wptr[0] > _WANDER_POOL // 2:
+            if explore and wptr[0] > _WANDER_POOL // 2:
                 self._refill_wander()
-            ev = tick_fn(RF, RI, TF, TI, known, P, F, body_pos, 2, vel, wander, wptr, gh, gn, tick)
+            if parts is None:
+                ev = tick_fn(
+                    RF, RI, TF, TI, known, P, F, body_pos, 2, vel, wander, wptr, gh, gn, tick
+                )
+            else:
+                t0 = parts()
+                ev = tick_fn(
+                    RF, RI, TF, TI, known, P, F, body_pos, 2, vel, wander, wptr, gh, gn, tick
+                )
+                self.kernel_ns += parts() - t0
             if step is not None:
                 if timer is None:
                     step()
@@ -596,14 +620,18 @@ class World:
                     self.physics_ns += step(timer)
             tick += 1
             self.tick = tick
+            if parts is not None:
+                t0 = parts()
             if share and self.share_knowledge():
                 ev |= kn.EV_SEEN
             if ev:
                 self.had_event = True
                 if ev & kn.EV_FINISH:
                     self._finish_tasks()
-                if stop_on_event:
-                    break
+            if parts is not None:
+                self.events_ns += parts() - t0
+            if ev and stop_on_event:
+                break
         if step is not None:  # positions after the last physics step, for views and checks
             RF[:, RobotFloat.X] = body_pos[0 : 2 * self.n : 2]
             RF[:, RobotFloat.Y] = body_pos[1 : 2 * self.n : 2]

@@ -137,9 +137,6 @@ def test_static_candidates_list_every_object_in_range_in_slot_order():
         listed_in_range += len(in_range)
         assert m <= 2 * len(in_range) + 10  # a window, not every object
     assert listed_in_range > 200  # the edge cases were reached
-    few = np.zeros((kn.STATIC_SCAN, len(TaskFloat)))
-    m = kn._static_candidates(0.0, 0.0, 1.0, few, by_x, xs, cand)
-    assert cand[:m].tolist() == list(range(kn.STATIC_SCAN))
 
 
 def test_random_valid_actions_step_like_the_general_path():

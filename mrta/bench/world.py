@@ -1,8 +1,11 @@
 """Item 1: world ticks/s in event mode on the ``deadline`` preset at 10, 50 and 200 robots,
-against the physics floor (the time the same run spent in pymunk's ``space.step``)."""
+against the physics floor (the time the same run spent in pymunk's ``space.step``), and the
+same at constant density from 10 to 1000 robots (:func:`scale_overrides`): the world's cost
+per robot-tick and its growth (P7), and where a tick's time goes."""
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -11,7 +14,20 @@ import numpy as np
 
 from mrta.bench.common import fmt, progress_bar, split, yes
 
-__all__ = ["KEY", "TITLE", "WORLD_TARGETS", "WORLD_ROBOTS", "run", "bench_world", "report_rows"]
+__all__ = [
+    "KEY",
+    "TITLE",
+    "WORLD_TARGETS",
+    "WORLD_ROBOTS",
+    "SCALE_ROBOTS",
+    "SCALE_TICKS",
+    "SCALE_GROWTH_GOAL",
+    "scale_overrides",
+    "run",
+    "bench_world",
+    "report_rows",
+    "report_notes",
+]
 
 KEY = "world"
 TITLE = "world vs physics floor"
@@ -19,6 +35,28 @@ TITLE = "world vs physics floor"
 WORLD_TARGETS: dict[int, float] = {10: 0.5, 200: 0.7}
 #: robot counts of item 1
 WORLD_ROBOTS: tuple[int, ...] = (10, 50, 200)
+#: robot counts of the constant-density series (:func:`scale_overrides`)
+SCALE_ROBOTS: tuple[int, ...] = (10, 100, 1000)
+#: timed ticks of the constant-density series by robot count (a quick run: a fifth)
+SCALE_TICKS: dict[int, int] = {10: 5000, 100: 2000, 1000: 1000}
+#: P7's goal: the world's cost per robot-tick at the largest count over the smallest
+SCALE_GROWTH_GOAL = 1.5
+
+
+def scale_overrides(n_robots: int) -> dict[str, Any]:
+    """The constant-density scenario at ``n_robots`` robots: the ``deadline`` preset's 10
+    robots and 3 objects on 600 x 400 grown with the team, the arena's sides by
+    sqrt(n / 10), the depot in its middle, objects spawned uniformly, 3 per 10 robots (at
+    least one)."""
+    scale = math.sqrt(n_robots / 10)
+    w, h = 600 * scale, 400 * scale
+    return {
+        "robots.0.count": n_robots,
+        "world.arena": [w, h],
+        "world.depot.position": [w / 2, h / 2],
+        "tasks.count": max(1, 3 * n_robots // 10),
+        "tasks.spawn": {"mode": "uniform"},
+    }
 
 
 def _allocate_nearest(world: Any) -> int:
@@ -41,25 +79,35 @@ def _allocate_nearest(world: Any) -> int:
 
 
 def _measure_world(
-    n_robots: int, ticks: int = 5000, warmup: int = 200, rounds: int = 10, seed: int = 0
+    n_robots: int,
+    ticks: int = 5000,
+    warmup: int = 200,
+    rounds: int = 10,
+    seed: int = 0,
+    scale: bool = False,
 ) -> dict[str, Any]:
-    """Event-mode ticks/s of one ``deadline`` world with ``n_robots`` robots, against the time
-    the same ticks spent in pymunk's ``space.step``.
+    """Event-mode ticks/s of one ``deadline`` world with ``n_robots`` robots (``scale``: in
+    the constant-density scenario of :func:`scale_overrides`), against the time the same
+    ticks spent in pymunk's ``space.step``.
 
     The world runs ``warmup`` ticks first (numba compile or cache load, caches warm), then
     ``ticks`` timed ticks in ``rounds`` chunks. The world's time is the wall time of the whole
     event loop (``world.run`` until an event, then the allocation driver); the floor is
-    ``world.physics_ns`` accumulated over the same ticks."""
+    ``world.physics_ns`` accumulated over the same ticks, and the world's other timers
+    (:attr:`~mrta_env.world.World.physics_timer`) and the driver's time split the rest."""
     from mrta_env.config import load_scenario
     from mrta_env.world import World
 
-    cfg = load_scenario("deadline", {"robots.0.count": n_robots, "world.ticks": 10**9})
+    overrides = scale_overrides(n_robots) if scale else {"robots.0.count": n_robots}
+    cfg = load_scenario("deadline", {**overrides, "world.ticks": 10**9})
     world = World(cfg, np.random.default_rng(seed))
     while world.tick < warmup:
         world.run(warmup - world.tick, stop_on_event=True)
         _allocate_nearest(world)
     world.physics_timer = time.perf_counter_ns
-    world.physics_ns = 0
+    if scale:  # where a tick's time goes (four clock reads a tick more)
+        world.parts_timer = time.perf_counter_ns
+    world.physics_ns = world.kernel_ns = world.rebuild_ns = world.events_ns = 0
     clock = time.perf_counter_ns
     per_round: list[tuple[int, int, int]] = []  # (ticks, wall ns, physics ns)
     events = 0
@@ -81,9 +129,20 @@ def _measure_world(
     phys_ns = sum(r[2] for r in per_round)
     ratios = [r[2] / r[1] for r in per_round if r[1] > 0]
     ratio = phys_ns / wall_ns
-    target = WORLD_TARGETS.get(n_robots)
+    target = None if scale else WORLD_TARGETS.get(n_robots)
+    parts = {
+        "physics": phys_ns,
+        "kernel": world.kernel_ns,
+        "events": world.events_ns,
+        "driver": alloc_ns,
+        "rebuild": world.rebuild_ns,
+    }
+    parts["other"] = wall_ns - sum(parts.values())  # without parts_timer: all but physics
     return {
         "n_robots": n_robots,
+        "scenario": "constant density" if scale else "deadline",
+        "arena": [world.width, world.height],
+        "objects": world.K,
         "ticks": done,
         "warmup_ticks": warmup,
         "rounds": len(per_round),
@@ -98,27 +157,53 @@ def _measure_world(
         "ratio_min": min(ratios),
         "ratio_max": max(ratios),
         "us_per_tick_outside_physics": (wall_ns - phys_ns) / done / 1e3,
+        "us_per_robot_tick": wall_ns / done / n_robots / 1e3,
+        # where a tick's time goes (timed in the constant-density series only)
+        "us_per_tick": {k: v / done / 1e3 for k, v in parts.items()} if scale else None,
         "target": target,
         "meets_target": None if target is None else bool(ratio >= target),
     }
 
 
 def bench_world(
-    quick: bool = False, progress: bool = True, robots: Sequence[int] = WORLD_ROBOTS
+    quick: bool = False,
+    progress: bool = True,
+    robots: Sequence[int] = WORLD_ROBOTS,
+    scale_robots: Sequence[int] = SCALE_ROBOTS,
 ) -> dict[str, Any]:
-    """Item 1 at every robot count in ``robots``."""
+    """Item 1 at every robot count in ``robots`` on the preset, then at every count in
+    ``scale_robots`` at constant density, with P7: the growth of the world's cost per
+    robot-tick from the smallest count to the largest (judged on a full run only)."""
     ticks, rounds = (1000, 4) if quick else (5000, 10)
+    jobs = [(n, False, ticks) for n in robots]
+    jobs += [(n, True, SCALE_TICKS.get(n, 1000) // (5 if quick else 1)) for n in scale_robots]
     runs = [
-        _measure_world(n, ticks=ticks, rounds=rounds)
-        for n in progress_bar(robots, progress, "world vs physics floor")
+        _measure_world(n, ticks=t, rounds=rounds, scale=sc)
+        for n, sc, t in progress_bar(jobs, progress, "world vs physics floor")
     ]
-    judged = [r["meets_target"] for r in runs if r["meets_target"] is not None]
+    preset = [r for r in runs if r["scenario"] == "deadline"]
+    series = [r for r in runs if r["scenario"] != "deadline"]
+    judged = [r["meets_target"] for r in preset if r["meets_target"] is not None]
+    scale: dict[str, Any] = {"runs": series, "goal": SCALE_GROWTH_GOAL, "growth": None}
+    if len(series) >= 2:
+        first, last = series[0], series[-1]
+        growth = last["us_per_robot_tick"] / first["us_per_robot_tick"]
+        scale.update(
+            growth=growth,
+            from_robots=first["n_robots"],
+            to_robots=last["n_robots"],
+            meets_goal=None if quick else bool(growth <= SCALE_GROWTH_GOAL),
+        )
+        if not quick:
+            judged.append(scale["meets_goal"])
     return {
         "scenario": "deadline",
         "step_mode": "event",
         "driver": "nearest servable task for every robot needing a decision",
-        "runs": runs,
+        "runs": preset,
+        "scale": scale,
         "target": {str(k): v for k, v in WORLD_TARGETS.items()},
+        "scale_goal": SCALE_GROWTH_GOAL,
         "meets_target": bool(all(judged)) if judged else None,
     }
 
@@ -127,16 +212,62 @@ run = bench_world
 
 
 def report_rows(result: dict[str, Any], quick: bool) -> list[str]:
-    """The report's rows of this item: one per robot count."""
+    """The report's rows of this item: one per robot count, then the constant-density
+    series and its growth."""
     rows = []
     world = result
-    if world:
-        for r in world["runs"]:
-            target = "—" if r["target"] is None else f"≥ {r['target']:g}"
-            rows.append(
-                f"| world ticks/s, event mode, {r['n_robots']} robots | "
-                f"{fmt(r['world_ticks_per_s'])} | physics floor {fmt(r['floor_ticks_per_s'])} | "
-                f"{r['ratio']:.2f} (rounds {r['ratio_min']:.2f}–{r['ratio_max']:.2f}) | "
-                f"{target} | {yes(r['meets_target'])} |"
-            )
+    if not world:
+        return rows
+    for r in world["runs"]:
+        target = "—" if r["target"] is None else f"≥ {r['target']:g}"
+        rows.append(
+            f"| world ticks/s, event mode, {r['n_robots']} robots | "
+            f"{fmt(r['world_ticks_per_s'])} | physics floor {fmt(r['floor_ticks_per_s'])} | "
+            f"{r['ratio']:.2f} (rounds {r['ratio_min']:.2f}–{r['ratio_max']:.2f}) | "
+            f"{target} | {yes(r['meets_target'])} |"
+        )
+    scale = world.get("scale") or {}
+    for r in scale.get("runs", []):
+        w, h = r["arena"]
+        rows.append(
+            f"| world ticks/s, constant density, {r['n_robots']} robots ({w:.0f} x {h:.0f}, "
+            f"{r['objects']} objects) | {fmt(r['world_ticks_per_s'])} | physics floor "
+            f"{fmt(r['floor_ticks_per_s'])} | {r['ratio']:.2f} "
+            f"(rounds {r['ratio_min']:.2f}–{r['ratio_max']:.2f}) | — | n/a |"
+        )
+    if scale.get("growth") is not None:
+        first, last = scale["runs"][0], scale["runs"][-1]
+        rows.append(
+            f"| world µs per robot-tick, constant density, {first['n_robots']} → "
+            f"{last['n_robots']} robots | {last['us_per_robot_tick']:.2f} | "
+            f"{first['us_per_robot_tick']:.2f} at {first['n_robots']} robots | "
+            f"growth {scale['growth']:.2f} x | ≤ {scale['goal']:g} x | "
+            f"{yes(scale.get('meets_goal'))} |"
+        )
     return rows
+
+
+def report_notes(result: dict[str, Any]) -> list[str]:
+    """Where a tick's time goes, per run of the constant-density series."""
+    runs = (result.get("scale") or {}).get("runs") or []
+    if not runs:
+        return []
+    names = ["physics", "kernel", "events", "driver", "rebuild", "other"]
+    out = [
+        "Item 1, constant density: µs per tick (physics: `space.step`; kernel: the numba "
+        "tick; events: finished tasks and shared knowledge; driver: the allocation driver; "
+        "rebuild: the periodic space rebuild and checkpoint; other: the tick loop, batch "
+        "I/O, noise):",
+        "",
+        "| robots | " + " | ".join(names) + " | total |",
+        "|---:|" + "---:|" * (len(names) + 1),
+    ]
+    for r in runs:
+        parts = r["us_per_tick"]
+        total = sum(parts.values())
+        out.append(
+            f"| {r['n_robots']} | "
+            + " | ".join(f"{parts[k]:,.1f} ({parts[k] / total:.0%})" for k in names)
+            + f" | {total:,.1f} |"
+        )
+    return [*out, ""]
