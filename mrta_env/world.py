@@ -311,9 +311,11 @@ class World:
 
     def _take_checkpoint(self) -> None:
         """Keep a copy of the present state (the space excepted) and start a new log; the
-        records of finished tasks never change, so the copy shares them."""
+        records of finished tasks and the (frozen) scenario never change, so the copy shares
+        them."""
         state = {k: v for k, v in self.__dict__.items() if k not in _NOT_CHECKPOINTED}
         memo = {id(r): r for r in self.task_records}
+        memo[id(self.cfg)] = self.cfg  # frozen: shared, not copied (a restore copies it)
         self._checkpoint = copy.deepcopy(state, memo)
         self._log = []
 
