@@ -119,3 +119,27 @@ def test_the_spawn_item_counts_draws_per_object_within_the_samplers_bound():
         assert row["respawns"] > 0 and 1.0 <= row["respawn_per_object"] <= STATIC_ATTEMPTS
     assert r["meets_target"] is True
     assert all("K = " in line for line in spawn.report_rows(r, True))
+
+
+def test_world_item_at_constant_density_splits_each_tick_and_reports_the_growth():
+    from mrta.bench import world as item
+
+    assert item.scale_overrides(1000)["world.arena"] == pytest.approx([6000, 4000])
+    assert item.scale_overrides(1000)["tasks.count"] == 300
+    result = item.bench_world(quick=True, progress=False, robots=(10,), scale_robots=(10, 20))
+    series = result["scale"]["runs"]
+    assert [r["n_robots"] for r in series] == [10, 20]
+    for r in series:
+        parts = r["us_per_tick"]
+        assert set(parts) == {"physics", "kernel", "events", "driver", "rebuild", "other"}
+        assert parts["physics"] > 0 and parts["kernel"] > 0 and parts["other"] >= 0
+        total = r["world_s"] * 1e6 / r["ticks"]
+        assert sum(parts.values()) == pytest.approx(total)
+        assert r["us_per_robot_tick"] == pytest.approx(total / r["n_robots"])
+    growth = series[1]["us_per_robot_tick"] / series[0]["us_per_robot_tick"]
+    assert result["scale"]["growth"] == pytest.approx(growth)
+    assert result["scale"]["meets_goal"] is None  # a quick run does not judge the goal
+    rows = item.report_rows(result, quick=True)
+    assert any("constant density, 20 robots" in row for row in rows)
+    assert any("growth" in row for row in rows)
+    assert "| 20 |" in "\n".join(item.report_notes(result))

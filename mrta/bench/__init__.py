@@ -5,10 +5,12 @@ Three figures, described in ``docs/benchmarks.md``:
 1. **World ticks/s** in event mode on the ``deadline`` preset at 10, 50 and 200 robots, against
    the *physics floor*: the time the same run spent inside pymunk's ``space.step`` for the same
    bodies (``World.physics_timer``). The ratio world/floor is the share of a tick that is
-   physics; 1.0 would mean the kernel, the event loop and the allocation cost nothing.
-2. **PettingZoo-API steps/s** of ``mrta_env.parallel_env`` in tick mode, against MPE2's
-   ``simple_spread_v4.parallel_env(N=3)`` (``simple_spread_v3`` before mpe2 1.2), in
-   interleaved rounds.
+   physics; 1.0 would mean the kernel, the event loop and the allocation cost nothing. Then
+   the same at constant density (:func:`mrta.bench.world.scale_overrides`) at 10, 100 and
+   1000 robots: the world's cost per robot-tick, its growth (P7) and where a tick goes.
+2. **PettingZoo-API steps/s** of ``mrta_env.parallel_env`` in tick mode with random valid
+   actions, against MPE2's ``simple_spread_v4.parallel_env(N=3)`` (``simple_spread_v3``
+   before mpe2 1.2), in interleaved rounds.
 3. **Wall time of paper 1's §6 workload**: 24 episodes (deadline 900 / 1200 / 1500 x 2
    policies x 4 seeds) of 35000 ticks through the env API in event mode, on 2 worker processes.
 4. **Bertsekas' auction** against scipy's ``linear_sum_assignment`` on a 1000 x 1000 matrix.

@@ -78,6 +78,96 @@ def _allocate_nearest(world: Any) -> int:
     return int(has.sum())
 
 
+class _WorldRun:
+    """One ``deadline`` world with ``n_robots`` robots (``scale``: in the constant-density
+    scenario of :func:`scale_overrides`) in event mode under the allocation driver, timed in
+    chunks (:meth:`run`) against the time the same ticks spent in pymunk's ``space.step``.
+
+    The world runs ``warmup`` ticks first (numba compile or cache load, caches warm). The
+    world's time is the wall time of the whole event loop (``world.run`` until an event,
+    then the allocation driver); the floor is ``world.physics_ns`` accumulated over the same
+    ticks; with ``scale`` the world's other timers (:attr:`~mrta_env.world.World.parts_timer`)
+    and the driver's time split the rest."""
+
+    def __init__(self, n_robots: int, warmup: int = 200, seed: int = 0, scale: bool = False):
+        from mrta_env.config import load_scenario
+        from mrta_env.world import World
+
+        self.n_robots, self.warmup, self.scale = n_robots, warmup, scale
+        overrides = scale_overrides(n_robots) if scale else {"robots.0.count": n_robots}
+        self.cfg = load_scenario("deadline", {**overrides, "world.ticks": 10**9})
+        world = self.world = World(self.cfg, np.random.default_rng(seed))
+        while world.tick < warmup:
+            world.run(warmup - world.tick, stop_on_event=True)
+            _allocate_nearest(world)
+        world.physics_timer = time.perf_counter_ns
+        if scale:  # where a tick's time goes (four clock reads a tick more)
+            world.parts_timer = time.perf_counter_ns
+        world.physics_ns = world.kernel_ns = world.rebuild_ns = world.events_ns = 0
+        self.per_round: list[tuple[int, int, int]] = []  # (ticks, wall ns, physics ns)
+        self.events = 0
+        self.alloc_ns = 0
+
+    def run(self, ticks: int) -> None:
+        """One timed round of ``ticks`` ticks."""
+        world, clock = self.world, time.perf_counter_ns
+        start_tick, start_phys = world.tick, world.physics_ns
+        end = start_tick + ticks
+        t0 = clock()
+        while world.tick < end:
+            world.run(end - world.tick, stop_on_event=True)
+            t1 = clock()
+            _allocate_nearest(world)
+            self.alloc_ns += clock() - t1
+            self.events += 1
+        wall = clock() - t0
+        self.per_round.append((world.tick - start_tick, wall, world.physics_ns - start_phys))
+
+    def result(self) -> dict[str, Any]:
+        """The figures of the rounds run so far."""
+        world, per_round, n_robots = self.world, self.per_round, self.n_robots
+        done = sum(r[0] for r in per_round)
+        wall_ns = sum(r[1] for r in per_round)
+        phys_ns = sum(r[2] for r in per_round)
+        ratios = [r[2] / r[1] for r in per_round if r[1] > 0]
+        ratio = phys_ns / wall_ns
+        target = None if self.scale else WORLD_TARGETS.get(n_robots)
+        parts = {
+            "physics": phys_ns,
+            "kernel": world.kernel_ns,
+            "events": world.events_ns,
+            "driver": self.alloc_ns,
+            "rebuild": world.rebuild_ns,
+        }
+        parts["other"] = wall_ns - sum(parts.values())
+        return {
+            "n_robots": n_robots,
+            "scenario": "constant density" if self.scale else "deadline",
+            "arena": [world.width, world.height],
+            "objects": world.K,
+            "ticks": done,
+            "warmup_ticks": self.warmup,
+            "rounds": len(per_round),
+            "events": self.events,
+            "substeps": self.cfg.world.substeps,
+            "world_s": wall_ns / 1e9,
+            "physics_s": phys_ns / 1e9,
+            "allocation_s": self.alloc_ns / 1e9,
+            "world_ticks_per_s": done / (wall_ns / 1e9),
+            "floor_ticks_per_s": done / (phys_ns / 1e9),
+            "ratio": ratio,
+            "ratio_min": min(ratios),
+            "ratio_max": max(ratios),
+            "us_per_tick_outside_physics": (wall_ns - phys_ns) / done / 1e3,
+            "us_per_robot_tick": wall_ns / done / n_robots / 1e3,
+            "us_per_robot_tick_rounds": [r[1] / r[0] / n_robots / 1e3 for r in per_round],
+            # where a tick's time goes (timed in the constant-density series only)
+            "us_per_tick": {k: v / done / 1e3 for k, v in parts.items()} if self.scale else None,
+            "target": target,
+            "meets_target": None if target is None else bool(ratio >= target),
+        }
+
+
 def _measure_world(
     n_robots: int,
     ticks: int = 5000,
@@ -86,83 +176,27 @@ def _measure_world(
     seed: int = 0,
     scale: bool = False,
 ) -> dict[str, Any]:
-    """Event-mode ticks/s of one ``deadline`` world with ``n_robots`` robots (``scale``: in
-    the constant-density scenario of :func:`scale_overrides`), against the time the same
-    ticks spent in pymunk's ``space.step``.
-
-    The world runs ``warmup`` ticks first (numba compile or cache load, caches warm), then
-    ``ticks`` timed ticks in ``rounds`` chunks. The world's time is the wall time of the whole
-    event loop (``world.run`` until an event, then the allocation driver); the floor is
-    ``world.physics_ns`` accumulated over the same ticks, and the world's other timers
-    (:attr:`~mrta_env.world.World.physics_timer`) and the driver's time split the rest."""
-    from mrta_env.config import load_scenario
-    from mrta_env.world import World
-
-    overrides = scale_overrides(n_robots) if scale else {"robots.0.count": n_robots}
-    cfg = load_scenario("deadline", {**overrides, "world.ticks": 10**9})
-    world = World(cfg, np.random.default_rng(seed))
-    while world.tick < warmup:
-        world.run(warmup - world.tick, stop_on_event=True)
-        _allocate_nearest(world)
-    world.physics_timer = time.perf_counter_ns
-    if scale:  # where a tick's time goes (four clock reads a tick more)
-        world.parts_timer = time.perf_counter_ns
-    world.physics_ns = world.kernel_ns = world.rebuild_ns = world.events_ns = 0
-    clock = time.perf_counter_ns
-    per_round: list[tuple[int, int, int]] = []  # (ticks, wall ns, physics ns)
-    events = 0
-    alloc_ns = 0
+    """Event-mode ticks/s of one world (:class:`_WorldRun`): ``ticks`` timed ticks in
+    ``rounds`` chunks after ``warmup`` ticks."""
+    run_ = _WorldRun(n_robots, warmup=warmup, seed=seed, scale=scale)
     for chunk in split(ticks, rounds):
-        start_tick, start_phys = world.tick, world.physics_ns
-        end = start_tick + chunk
-        t0 = clock()
-        while world.tick < end:
-            world.run(end - world.tick, stop_on_event=True)
-            t1 = clock()
-            _allocate_nearest(world)
-            alloc_ns += clock() - t1
-            events += 1
-        wall = clock() - t0
-        per_round.append((world.tick - start_tick, wall, world.physics_ns - start_phys))
-    done = sum(r[0] for r in per_round)
-    wall_ns = sum(r[1] for r in per_round)
-    phys_ns = sum(r[2] for r in per_round)
-    ratios = [r[2] / r[1] for r in per_round if r[1] > 0]
-    ratio = phys_ns / wall_ns
-    target = None if scale else WORLD_TARGETS.get(n_robots)
-    parts = {
-        "physics": phys_ns,
-        "kernel": world.kernel_ns,
-        "events": world.events_ns,
-        "driver": alloc_ns,
-        "rebuild": world.rebuild_ns,
-    }
-    parts["other"] = wall_ns - sum(parts.values())  # without parts_timer: all but physics
-    return {
-        "n_robots": n_robots,
-        "scenario": "constant density" if scale else "deadline",
-        "arena": [world.width, world.height],
-        "objects": world.K,
-        "ticks": done,
-        "warmup_ticks": warmup,
-        "rounds": len(per_round),
-        "events": events,
-        "substeps": cfg.world.substeps,
-        "world_s": wall_ns / 1e9,
-        "physics_s": phys_ns / 1e9,
-        "allocation_s": alloc_ns / 1e9,
-        "world_ticks_per_s": done / (wall_ns / 1e9),
-        "floor_ticks_per_s": done / (phys_ns / 1e9),
-        "ratio": ratio,
-        "ratio_min": min(ratios),
-        "ratio_max": max(ratios),
-        "us_per_tick_outside_physics": (wall_ns - phys_ns) / done / 1e3,
-        "us_per_robot_tick": wall_ns / done / n_robots / 1e3,
-        # where a tick's time goes (timed in the constant-density series only)
-        "us_per_tick": {k: v / done / 1e3 for k, v in parts.items()} if scale else None,
-        "target": target,
-        "meets_target": None if target is None else bool(ratio >= target),
-    }
+        run_.run(chunk)
+    return run_.result()
+
+
+def _measure_scale(
+    robots: Sequence[int], ticks: dict[int, int], rounds: int = 10, progress: bool = False
+) -> list[dict[str, Any]]:
+    """The constant-density worlds at every count of ``robots`` (``ticks[n]`` timed ticks
+    each), in interleaved rounds (one chunk of each world, then the next), so that load from
+    other processes hits every size alike."""
+    runs = [_WorldRun(n, scale=True) for n in robots]
+    chunks = {r.n_robots: split(ticks.get(r.n_robots, 1000), rounds) for r in runs}
+    for j in progress_bar(range(rounds), progress, "world at constant density"):
+        for r in runs:
+            if j < len(chunks[r.n_robots]):
+                r.run(chunks[r.n_robots][j])
+    return [r.result() for r in runs]
 
 
 def bench_world(
@@ -175,21 +209,27 @@ def bench_world(
     ``scale_robots`` at constant density, with P7: the growth of the world's cost per
     robot-tick from the smallest count to the largest (judged on a full run only)."""
     ticks, rounds = (1000, 4) if quick else (5000, 10)
-    jobs = [(n, False, ticks) for n in robots]
-    jobs += [(n, True, SCALE_TICKS.get(n, 1000) // (5 if quick else 1)) for n in scale_robots]
-    runs = [
-        _measure_world(n, ticks=t, rounds=rounds, scale=sc)
-        for n, sc, t in progress_bar(jobs, progress, "world vs physics floor")
+    preset = [
+        _measure_world(n, ticks=ticks, rounds=rounds)
+        for n in progress_bar(robots, progress, "world vs physics floor")
     ]
-    preset = [r for r in runs if r["scenario"] == "deadline"]
-    series = [r for r in runs if r["scenario"] != "deadline"]
+    scale_ticks = {n: SCALE_TICKS.get(n, 1000) // (5 if quick else 1) for n in scale_robots}
+    series = _measure_scale(scale_robots, scale_ticks, rounds=rounds, progress=progress)
     judged = [r["meets_target"] for r in preset if r["meets_target"] is not None]
     scale: dict[str, Any] = {"runs": series, "goal": SCALE_GROWTH_GOAL, "growth": None}
     if len(series) >= 2:
         first, last = series[0], series[-1]
         growth = last["us_per_robot_tick"] / first["us_per_robot_tick"]
+        per_round = [
+            b / a
+            for a, b in zip(
+                first["us_per_robot_tick_rounds"], last["us_per_robot_tick_rounds"], strict=False
+            )
+        ]
         scale.update(
             growth=growth,
+            growth_min=min(per_round),
+            growth_max=max(per_round),
             from_robots=first["n_robots"],
             to_robots=last["n_robots"],
             meets_goal=None if quick else bool(growth <= SCALE_GROWTH_GOAL),
@@ -241,7 +281,8 @@ def report_rows(result: dict[str, Any], quick: bool) -> list[str]:
             f"| world µs per robot-tick, constant density, {first['n_robots']} → "
             f"{last['n_robots']} robots | {last['us_per_robot_tick']:.2f} | "
             f"{first['us_per_robot_tick']:.2f} at {first['n_robots']} robots | "
-            f"growth {scale['growth']:.2f} x | ≤ {scale['goal']:g} x | "
+            f"growth {scale['growth']:.2f} x (rounds {scale['growth_min']:.2f}–"
+            f"{scale['growth_max']:.2f}) | ≤ {scale['goal']:g} x | "
             f"{yes(scale.get('meets_goal'))} |"
         )
     return rows
