@@ -27,7 +27,9 @@ modes, their envs, algorithms and default algorithm come from :mod:`learning.mod
     (:mod:`learning.run_files`): the ``learned`` policy reads it.
 ``config.yaml``
     The exact command, the scenario (name and every resolved value), seed, settings, package
-    versions, wall time and throughput. A resumed run also lists the earlier segments that
+    versions, wall time and throughput. With ``randomize`` (``--randomize``), the checked ranges
+    (``randomize``, also in run.yaml), their rule (``randomize_rule``) and, when the team
+    size varies, the padded team (``padded_robots``, ``robots_range``). A resumed run also lists the earlier segments that
     finished (``earlier_segments``: command, steps, wall time, throughput, imitation) and the
     training time of all of them (``total_wall_time_s``).
 ``curve.png``
@@ -37,7 +39,8 @@ modes, their envs, algorithms and default algorithm come from :mod:`learning.mod
 Timesteps are *agent* steps, SB3's count: one env step of n robots is n timesteps. Training
 episodes are seeded ``seed, seed + 1, ...`` (one per env copy) at the start and continue the
 env's random stream afterwards; :data:`EVAL_SEED_BASE` keeps the held-out evaluation seeds
-apart from them.
+apart from them. With ``randomize``, each training episode is built with the values its seed draws
+(:mod:`learning.randomize`).
 """
 
 from __future__ import annotations
@@ -311,11 +314,26 @@ class _Plan:
     imitate: str | None = None
     imitate_episodes: int = 16
     imitate_epochs: int = 30
+    #: ``--randomize``: the checked ranges (:class:`learning.randomize.Randomization`)
+    randomize: Any = None
 
     def env_factory(self) -> Any:
-        """The picklable factory of the env the learner trains on."""
+        """The picklable factory of the env of the run's scenario (the teacher's, in
+        imitation)."""
         return functools.partial(make_env, self.mode.name, self.scenario, self.overrides,
                                  self.auction)  # fmt: skip
+
+    def train_env_factory(self) -> Any:
+        """The picklable factory of the env the learner trains on: :meth:`env_factory`'s, or
+        with ``randomize`` the env that draws each episode's values
+        (:class:`learning.randomize.RandomizedEnv`)."""
+        if self.randomize is None:
+            return self.env_factory()
+        from learning.randomize import randomized_env
+
+        r = self.randomize
+        return functools.partial(randomized_env, self.mode.name, self.scenario, self.overrides,
+                                 self.auction, dict(r.entries), r.max_robots)  # fmt: skip
 
 
 def _plan(
@@ -323,6 +341,7 @@ def _plan(
     envs: int, overrides: dict[str, Any] | None, resume: bool, auction: dict[str, Any] | None,
     hyperparams: dict[str, Any] | None, keep_checkpoints: int, imitate: str | None,
     imitate_episodes: int, imitate_epochs: int, net: Any = "mlp",
+    randomize: dict[str, Any] | None = None,
 ) -> _Plan:  # fmt: skip
     """Step 1: every argument checked, the scenario resolved; nothing built or written."""
     spec, algo = _check_args(mode, algo, timesteps, envs, seed, keep_checkpoints)
@@ -336,10 +355,14 @@ def _plan(
     out = check_output_path(out, "out", kind="folder")  # e.g. an existing file: refused here
     scenario = _scenario_arg(scenario)
     cfg = load_scenario(scenario, overrides)  # a bad scenario or override fails here
-    rollout = int(hp["n_steps"]) * envs * cfg.n_robots
+    from learning.randomize import check_randomize
+
+    rand = check_randomize(randomize, scenario, overrides, spec, net["kind"], auction)
+    slots = (rand.max_robots if rand is not None else None) or cfg.n_robots  # padded team
+    rollout = int(hp["n_steps"]) * envs * slots
     if rollout > MAX_ROLLOUT:
         raise ValueError(
-            f"n_steps={hp['n_steps']} x envs={envs} x {cfg.n_robots} robots = {rollout:,} "
+            f"n_steps={hp['n_steps']} x envs={envs} x {slots} robots = {rollout:,} "
             f"samples per rollout; at most {MAX_ROLLOUT:,}"
         )
     if rollout < 2:
@@ -365,9 +388,11 @@ def _plan(
                                "epochs": imitate_epochs}  # fmt: skip
     if net["kind"] != "mlp":  # likewise: an MLP run's settings are those of before
         settings["net"] = net
+    if rand is not None:  # likewise; a resume with other ranges is refused
+        settings["randomize"] = {k: dict(e) for k, e in rand.entries.items()}
     return _Plan(scenario, cfg, spec, algo, overrides, auction, hp, out, timesteps, seed, envs,
                  resume, json.loads(json.dumps(settings, default=str)), net, imitate,
-                 imitate_episodes, imitate_epochs)  # fmt: skip
+                 imitate_episodes, imitate_epochs, rand)  # fmt: skip
 
 
 def _checkpoint_to_resume(plan: _Plan) -> Path | None:
@@ -397,7 +422,7 @@ def _checkpoint_to_resume(plan: _Plan) -> Path | None:
 
 def _probe(plan: _Plan) -> tuple[dict[str, Any], int]:
     """Step 3: one env built to read the model's shape and the robot count."""
-    probe = plan.env_factory()()
+    probe = plan.train_env_factory()()
     try:
         return model_shape(plan.mode.name, probe), int(probe.n)
     finally:
@@ -492,6 +517,7 @@ def _finish(
         "earlier_segments": earlier,
         "total_wall_time_s": round(wall + sum(e.get("wall_time_s") or 0 for e in earlier), 3),
         **({"imitation": imitation} if imitation is not None else {}),
+        **_randomize_record(plan),
         "shape": meta["shape"],
         "net": meta["net"],
         "wall_time_s": round(wall, 3),
@@ -509,6 +535,18 @@ def _finish(
     except ImportError:  # matplotlib or tensorboard missing: the model is written all the same
         pass
     return TrainResult(out, model_path, int(model.num_timesteps), steps_per_s, wall, config, model)
+
+
+def _randomize_record(plan: _Plan) -> dict[str, Any]:
+    """What config.yaml adds for ``--randomize`` (the ranges are in the settings): the rule,
+    and the padded team size when the team size varies."""
+    r = plan.randomize
+    if r is None:
+        return {}
+    from learning.randomize import RULE
+
+    team = {"padded_robots": r.max_robots, "robots_range": [r.min_robots, r.max_robots]}
+    return {"randomize_rule": RULE, **(team if r.max_robots is not None else {})}
 
 
 def train(
@@ -533,6 +571,7 @@ def train(
     imitate_episodes: int = 16,
     imitate_epochs: int = 30,
     net: Any = "mlp",
+    randomize: dict[str, Any] | None = None,
 ) -> TrainResult:
     """Train a parameter-shared policy and write ``out`` (module docstring).
 
@@ -567,10 +606,15 @@ def train(
         slot-equivariant network of :mod:`learning.nets`, which plays any K and any team size;
         a mapping ``{"kind": "set", "hidden": 64, "activation": "tanh"}`` sets its size,
         :class:`SetNetArgs`); recorded in run.yaml (set only), config.yaml and the model file.
+    :param randomize: training across conditions (``mrta train --randomize``): ``{KEY:
+        "LOW:HIGH" | "V1,V2,..." | {"low": L, "high": H} | [V1, V2, ...]}``, each episode's
+        values drawn from its seed (:mod:`learning.randomize`); a varying team size is padded
+        to the largest team and needs ``net="set"``. The checked ranges and their rule are
+        recorded in run.yaml (a resume must repeat them) and config.yaml.
     """
     plan = _plan(scenario, mode, algo, timesteps, seed, out, envs, overrides, resume,
                  auction, hyperparams, keep_checkpoints, imitate, imitate_episodes,
-                 imitate_epochs, net)  # fmt: skip
+                 imitate_epochs, net, randomize)  # fmt: skip
     ckpt = _checkpoint_to_resume(plan)
 
     import torch
@@ -580,7 +624,7 @@ def train(
 
     torch.set_num_threads(torch_threads)
     shape, n_agents = _probe(plan)
-    venv = VecMonitor(make_vec_env(plan.env_factory(), envs=plan.envs))
+    venv = VecMonitor(make_vec_env(plan.train_env_factory(), envs=plan.envs))
     try:
         model = _build_model(plan, venv, ckpt, shape)
         meta = {"format": MODEL_FORMAT, "shape": shape, "algo": plan.algo,

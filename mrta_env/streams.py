@@ -14,6 +14,10 @@ stream             draws
                    ticks (a fixed period, so the draws do not depend on what robots do)
 ``waypoints``      the pool of exploration waypoints
 ``policy``         a policy's own randomness (``baselines.Policy.episode_rng``)
+``randomize``      training across conditions (``mrta train --randomize``): the scenario
+                   values an episode is built with, one sub-stream per randomized key
+                   (:mod:`learning.randomize`); drawn before the world exists, so neither
+                   the world nor the policy shifts them
 =================  =========================================================================
 
 Two policies run on one seed therefore face the same sequence of objects in every slot (the
@@ -35,6 +39,7 @@ STREAMS: dict[str, int] = {
     "waypoints": 2,
     "task": 3,
     "policy": 4,
+    "randomize": 5,
 }
 
 _MAX_SEED = 2**63
@@ -82,3 +87,8 @@ class EpisodeStreams:
     def policy(self, *key: int) -> np.random.Generator:
         """A policy's own randomness (``key``: e.g. the policy's ``seed`` parameter)."""
         return self._generator(STREAMS["policy"], *(int(k) for k in key))
+
+    def randomize(self, *key: int) -> np.random.Generator:
+        """The scenario values of a randomized training episode (``key``: the randomized
+        key's id, :func:`learning.randomize.key_id`)."""
+        return self._generator(STREAMS["randomize"], *(int(k) for k in key))

@@ -33,6 +33,7 @@ MODULES = [
     "baselines.rollout",
     "learning.curves",
     "learning.modes",
+    "learning.randomize",
     "learning.throughput",
     "learning.vec_env",
     "mrta.bench",

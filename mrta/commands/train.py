@@ -68,6 +68,15 @@ def train(
     keep_checkpoints: Annotated[
         int, typer.Option(help="Checkpoints kept, the newest (0: all, for `mrta curve`).", min=0)
     ] = 3,
+    randomize: Annotated[
+        list[str] | None,
+        typer.Option(
+            help="Training across conditions: KEY=LOW:HIGH (an integer in LOW..HIGH for an "
+            "integer key, uniform otherwise) or KEY=V1,V2,... (one of the values), drawn for "
+            "each episode from its seed, e.g. tasks.deadline=600:1500; repeatable. A varying "
+            "team size (robots.0.count=5:20) is padded to the largest team and needs --net set."
+        ),
+    ] = None,
     imitate: Annotated[
         str | None,
         typer.Option(
@@ -89,6 +98,7 @@ def train(
     TensorBoard logs, and an evaluation against every baseline on held-out seeds (OUT/eval)."""
     import shlex
 
+    from learning.randomize import parse_randomize
     from learning.train import evaluation_experiment
     from learning.train import train as run_train
     from mrta.compare import CompareError
@@ -104,6 +114,7 @@ def train(
             hyperparams=parse_params(hp or [], "--hp"), checkpoint_every=checkpoint_every,
             keep_checkpoints=keep_checkpoints, imitate=imitate,
             imitate_episodes=imitate_episodes, imitate_epochs=imitate_epochs, net=net,
+            randomize=parse_randomize(randomize or []) or None,
             progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
         )  # fmt: skip
     except (ConfigError, UsageFailure, OutputError, ValueError, TypeError) as exc:
