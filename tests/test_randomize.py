@@ -284,3 +284,31 @@ def test_the_python_api_takes_the_same_ranges(tiny, tmp_path):
     )
     env.reset(seed=0)
     assert env.n == 3 and env.episode_values["tasks.deadline"] in (100, 200)
+
+
+def test_each_autoreset_of_the_vector_env_draws_the_next_episode_anew(tiny):
+    import functools
+
+    fn = functools.partial(randomized_env, "task", tiny, {}, {}, BOTH, 6)
+    venv = make_vec_env(fn, envs=1)
+    try:
+        venv.seed(0)
+        venv.reset()
+        rng = np.random.default_rng(0)
+        episodes = [(venv.get_attr("episode_seed")[0], venv.get_attr("episode_values")[0])]
+        for _ in range(2000):
+            acts = np.array([rng.choice(np.flatnonzero(m)) for m in venv.action_masks()])
+            dones = venv.step(acts)[2]
+            if dones[0]:
+                seed, values = venv.get_attr("episode_seed")[0], venv.get_attr("episode_values")[0]
+                episodes.append((seed, values))
+                assert venv.get_attr("inner")[0].n == values["robots.0.count"]
+            if len(episodes) == 5:
+                break
+    finally:
+        venv.close()
+    assert len(episodes) == 5
+    for seed, values in episodes:
+        assert values == Randomization(BOTH).draw(seed)
+    assert len({v["robots.0.count"] for _, v in episodes}) > 1
+    assert len({v["tasks.deadline"] for _, v in episodes}) == 5
