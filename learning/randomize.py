@@ -62,6 +62,7 @@ from mrta_env.yaml_input import parse_yaml_value
 __all__ = [
     "OPTION",
     "RULE",
+    "RULES",
     "MAX_VALUES",
     "Randomization",
     "RandomizedEnv",
@@ -81,6 +82,8 @@ RULE = (
     "varying team is padded to the largest (absent robots: zero observation, reward 0, keep "
     "only)"
 )
+#: the rules an entry may name
+RULES = ("integer", "uniform", "choice")
 #: the most values ``KEY=V1,V2,...`` may list
 MAX_VALUES = 1000
 
@@ -128,14 +131,17 @@ def _raw_entry(key: str, spec: Any) -> dict[str, Any]:
     """``spec`` as ``{"low", "high"}`` or ``{"values"}``, its values parsed, not yet typed."""
     if isinstance(spec, Mapping):
         given = dict(spec)
-        given.pop("rule", None)
+        rule = given.pop("rule", None)
+        if rule is not None and rule not in RULES:
+            raise _refuse(key, spec, f"rule {rule!r}; allowed: {', '.join(RULES)}")
         if set(given) == {"low", "high"} or set(given) == {"values"}:
             spec = given
         else:
             raise _refuse(key, spec, "a mapping needs low and high, or values")
         if "values" in spec and not isinstance(spec["values"], (list, tuple)):
             raise _refuse(key, spec, "values must be a list")
-        return {k: (list(v) if k == "values" else v) for k, v in spec.items()}
+        raw = {k: (list(v) if k == "values" else v) for k, v in spec.items()}
+        return {**raw, **({"rule": rule} if rule is not None else {})}
     if isinstance(spec, (list, tuple)):
         return {"values": list(spec)}
     if not isinstance(spec, str):
@@ -179,7 +185,17 @@ def _lookup(tree: Any, key: str) -> Any:
 
 
 def _typed_entry(key: str, spec: Any, raw: dict[str, Any], current: Any) -> dict[str, Any]:
-    """The recorded entry: the rule and its typed values; the range rules checked."""
+    """The recorded entry: the rule and its typed values; the range rules checked, and a rule
+    given (a mapping's ``rule``) the one the key takes."""
+    raw = dict(raw)
+    given = raw.pop("rule", None)
+    entry = _derived_entry(key, spec, raw, current)
+    if given is not None and given != entry["rule"]:
+        raise _refuse(key, spec, f"rule {given!r} given; this key and range take {entry['rule']!r}")
+    return entry
+
+
+def _derived_entry(key: str, spec: Any, raw: dict[str, Any], current: Any) -> dict[str, Any]:
     if "values" in raw:
         values = raw["values"]
         if not values:

@@ -187,6 +187,12 @@ def _factory(mode):
         ({"robots.0.count": "4:6"}, "mlp", "the team size varies (4 .. 6 robots) and an mlp "
          "model is tied to one team size; allowed with --net set"),
         ({"world.ticks": "100:200"}, "set", "also fixed by --set world.ticks=500"),
+        ({"tasks.deadline": {"rule": "uniform", "low": 600, "high": 900}}, "set",
+         "rule 'uniform' given; this key and range take 'integer'"),
+        ({"tasks.deadline": {"rule": "gauss", "low": 600, "high": 900}}, "set",
+         "rule 'gauss'; allowed: integer, uniform, choice"),
+        ({"tasks.deadline": {"low": 600}}, "set", "a mapping needs low and high, or values"),
+        ({"tasks.deadline": []}, "set", "an empty list; give at least one value"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_error_naming_the_option_the_value_and_what_is_allowed(spec, net, words):
@@ -312,3 +318,20 @@ def test_each_autoreset_of_the_vector_env_draws_the_next_episode_anew(tiny):
         assert values == Randomization(BOTH).draw(seed)
     assert len({v["robots.0.count"] for _, v in episodes}) > 1
     assert len({v["tasks.deadline"] for _, v in episodes}) == 5
+
+
+@pytest.mark.parametrize(
+    "mode, net, randomize, envs",
+    [
+        ("bid", "set", {"robots.0.count": "2:4", "tasks.deadline": "100:300"}, 2),
+        ("task", "mlp", {"tasks.deadline": "100,200,300"}, 1),
+    ],
+)
+def test_short_runs_in_both_modes_and_with_either_network(tiny, tmp_path, mode, net,
+                                                          randomize, envs):  # fmt: skip
+    res = train(tiny, mode=mode, net=net, randomize=randomize, envs=envs, timesteps=200,
+                hyperparams={"n_steps": 16}, out=tmp_path / "r", progress=False)  # fmt: skip
+    assert res.num_timesteps >= 200
+    settings = yaml.safe_load((tmp_path / "r" / "run.yaml").read_text())
+    assert set(settings["randomize"]) == set(randomize)
+    assert res.config["shape"]["robots"] == (4 if "robots.0.count" in randomize else 3)
