@@ -249,7 +249,9 @@ def evaluate(
     scenario: str = "deadline",
 ) -> list[dict[str, Any]]:
     """``guerrero_oliver`` (polynomial) with and without the inter-group model on ``seeds``:
-    per deadline, deadline met (mean ± 95% CI) of each and of the paired difference."""
+    per deadline, the on-time count (paper 1's objective; ``without``, ``with``,
+    ``difference``) and the deadline-met rate beside it (``rate``), mean ± 95% CI of each and
+    of the paired difference."""
     base = {"interference": "polynomial"}
     with_ = {**base, "intergroup": str(model_path)}
     out = []
@@ -262,12 +264,13 @@ def evaluate(
         ]
         res = run_episodes(jobs, workers)
         n = len(seeds)
-        a = [r["deadline_met_rate"] for r in res[:n]]
-        b = [r["deadline_met_rate"] for r in res[n:]]
-        row = {"deadline": int(dl), "seeds": list(seeds)}
-        for key, vals in (("without", a), ("with", b), ("difference", np.subtract(b, a))):
-            m, h = ci95(vals)
-            row[key] = {"mean": m, "ci95": h}
+        row: dict[str, Any] = {"deadline": int(dl), "seeds": list(seeds), "rate": {}}
+        for metric, into in (("on_time", row), ("deadline_met_rate", row["rate"])):
+            a = [r[metric] for r in res[:n]]
+            b = [r[metric] for r in res[n:]]
+            for key, vals in (("without", a), ("with", b), ("difference", np.subtract(b, a))):
+                m, h = ci95(vals)
+                into[key] = {"mean": m, "ci95": h}
         row["tasks_finished"] = {
             "without": float(np.mean([r["tasks_finished"] for r in res[:n]])),
             "with": float(np.mean([r["tasks_finished"] for r in res[n:]])),
@@ -280,11 +283,11 @@ def evaluate(
     return out
 
 
-def _pm(v: dict[str, float]) -> str:
+def _pm(v: dict[str, float], digits: int = 3) -> str:
     h = v["ci95"]
-    return (
-        f"{v['mean']:.3f} ± {h:.3f}" if h is not None and math.isfinite(h) else f"{v['mean']:.3f}"
-    )
+    if h is not None and math.isfinite(h):
+        return f"{v['mean']:.{digits}f} ± {h:.{digits}f}"
+    return f"{v['mean']:.{digits}f}"
 
 
 def markdown_report(model: IntergroupModel, evaluation: list[dict[str, Any]] | None) -> str:
@@ -304,16 +307,22 @@ def markdown_report(model: IntergroupModel, evaluation: list[dict[str, Any]] | N
     if evaluation:
         lines += [
             "",
-            "`guerrero_oliver` (polynomial) on held-out seeds, deadline met (mean ± 95% CI):",
+            "`guerrero_oliver` (polynomial) on held-out seeds, on time (objects finished by "
+            "their deadline, per episode) and the deadline-met rate beside it (mean ± 95% CI):",
             "",
-            "| deadline | without | with inter-group | difference (paired) | objects without / with | "
+            "| deadline | on time without | with inter-group | difference (paired) | "
+            "rate without | rate with | rate difference | objects without / with | "
             "largest group without / with |",
-            "|---|---|---|---|---|---|",
+            "|---|---|---|---|---|---|---|---|---|",
         ]
         for r in evaluation:
+            rate = r.get("rate", {})
+            rates = " | ".join(
+                _pm(rate[k]) if k in rate else "–" for k in ("without", "with", "difference")
+            )
             lines.append(
-                f"| {r['deadline']} | {_pm(r['without'])} | {_pm(r['with'])} | "
-                f"{_pm(r['difference'])} | {r['tasks_finished']['without']:.1f} / "
+                f"| {r['deadline']} | {_pm(r['without'], 1)} | {_pm(r['with'], 1)} | "
+                f"{_pm(r['difference'], 1)} | {rates} | {r['tasks_finished']['without']:.1f} / "
                 f"{r['tasks_finished']['with']:.1f} | {r['mean_coalition']['without']:.2f} / "
                 f"{r['mean_coalition']['with']:.2f} |"
             )
