@@ -128,6 +128,7 @@ class LeaderAuction(Policy):
         read); the stop and admission rules still use :meth:`work_capacity`."""
         snap = env.unwrapped.snapshot()
         self._sync(snap)
+        self._prepare(snap)
         if self.segregation:
             self._segregate(snap)
         self._set_bids(snap, bids)
@@ -201,32 +202,69 @@ class LeaderAuction(Policy):
     def _task_dist(self, robot: RobotView, task: TaskView) -> float:
         return float(np.hypot(robot.x - task.x, robot.y - task.y))
 
+    def _prepare(self, snap: Snapshot) -> None:
+        """The tables of one decision: every robot's distance to every task slot (the same
+        numbers as :meth:`_task_dist`, one array operation) and which slots are open."""
+        rx = np.array([r.x for r in snap.robots], dtype=float)
+        ry = np.array([r.y for r in snap.robots], dtype=float)
+        tx = np.array([t.x for t in snap.tasks], dtype=float)
+        ty = np.array([t.y for t in snap.tasks], dtype=float)
+        self._dist = np.hypot(rx[:, None] - tx[None, :], ry[:, None] - ty[None, :])
+        self._openv = np.array([self._open(t) for t in snap.tasks], dtype=bool)
+
+    def _free_mask(self, n: int) -> np.ndarray:
+        mask = np.ones(n, dtype=bool)
+        if self.group_of:
+            mask[np.fromiter(self.group_of, dtype=np.int64, count=len(self.group_of))] = False
+        return mask
+
     def _elect(self, snap: Snapshot) -> None:
         """Election rounds: each free robot requests its nearest known unled task; the best
         candidate of each task becomes its leader; the others, seeing the task now assigned,
-        request their next task in the following round."""
+        request their next task in the following round.
+
+        Each round is one array operation over free robots x task slots: a robot's request is
+        the first slot of least distance among those it may lead (:meth:`_may_lead`), a
+        task's leader the first candidate by (highest bid, nearest, lowest index)."""
+        n, K = len(snap.robots), len(snap.tasks)
+        if not n or not K:
+            return
+        dist = self._dist
+        may = self._may_lead_table(snap)
         while True:
-            led = {g.slot for g in self.groups.values()}
-            requests: dict[int, list[RobotView]] = {}
-            for r in self._free(snap):
-                unled = [
-                    t for t in snap.tasks
-                    if self._open(t) and t.slot not in led and self._may_lead(r, t, snap)
-                ]  # fmt: skip
-                if unled:
-                    target = min(unled, key=lambda t: (self._task_dist(r, t), t.slot))
-                    requests.setdefault(target.slot, []).append(r)
-            if not requests:
+            free = np.flatnonzero(self._free_mask(n))
+            if not free.size:
                 return
-            for slot, cands in sorted(requests.items()):
+            unled = self._openv.copy()
+            for g in self.groups.values():
+                unled[g.slot] = False
+            ok = may[free] & unled[None, :]
+            asks = ok.any(axis=1)
+            if not asks.any():
+                return
+            free, ok = free[asks], ok[asks]
+            # the nearest unled task, ties to the lowest slot (the first minimum)
+            target = np.where(ok, dist[free], np.inf).argmin(axis=1)
+            for slot in np.unique(target).tolist():  # in slot order
                 task = snap.tasks[slot]
+                cands = free[target == slot]
                 # "it will be assigned to the 'best' robot" (paper 2 §3.1)
-                best = min(
-                    cands,
-                    key=lambda r: (-self._bid(r, task), self._task_dist(r, task), r.index),
-                )
-                self.groups[task.uid] = Group(task.uid, slot, best.index, [best.index])
-                self.group_of[best.index] = task.uid
+                col = self._bids[cands, slot]
+                best = int(cands[np.lexsort((cands, dist[cands, slot], -col))[0]])
+                self.groups[task.uid] = Group(task.uid, slot, best, [best])
+                self.group_of[best] = task.uid
+
+    def _may_lead_table(self, snap: Snapshot) -> np.ndarray:
+        """:meth:`_may_lead` for every robot and task slot, ``(n, K)`` bool."""
+        if type(self)._may_lead is not LeaderAuction._may_lead:  # a subclass's own rule
+            return np.array(
+                [[self._may_lead(r, t, snap) for t in snap.tasks] for r in snap.robots],
+                dtype=bool,
+            ).reshape(len(snap.robots), len(snap.tasks))
+        may = np.array(snap.known, dtype=bool)
+        if not snap.known_tasks:
+            may &= self._dist <= snap.sensor_range
+        return may
 
     def _may_lead(self, robot: RobotView, task: TaskView, snap: Snapshot) -> bool:
         """ "When a robot finds a new task by itself, it will try to lead it" (paper 2 §3.1):
@@ -238,7 +276,14 @@ class LeaderAuction(Policy):
         return snap.known_tasks or self._task_dist(robot, task) <= snap.sensor_range
 
     def _auction(self, snap: Snapshot) -> None:
-        comps = snap.components
+        """Auction rounds. Each task's bidders are ranked once per decision (highest bid,
+        nearest, lowest index: one sort of the robots free when its group first auctions);
+        a round reads that ranking, restricted to the robots still free in the leader's
+        component, only as far as the stop and admission rules take it."""
+        comps = np.asarray(snap.components)
+        n = len(snap.robots)
+        dist = self._dist
+        ranking: dict[int, np.ndarray] = {}
         while True:
             open_groups = [
                 g for g in self.groups.values()
@@ -247,25 +292,29 @@ class LeaderAuction(Policy):
             if not open_groups:
                 return
             offers: dict[int, list[tuple[float, int, int, Group]]] = {}
-            free = self._free(snap)
+            free = self._free_mask(n)
             for g in open_groups:
                 task = snap.tasks[g.slot]
+                order = ranking.get(g.slot)
+                if order is None:
+                    cands = np.flatnonzero(free)
+                    col = self._bids[cands, g.slot]
+                    order = cands[np.lexsort((cands, dist[cands, g.slot], -col))]
+                    ranking[g.slot] = order
                 # announcement and bids travel only inside the leader's component
-                bidders = [r for r in free if comps[r.index] == comps[g.leader]]
-                if not bidders:
+                bidders = order[free[order] & (comps[order] == comps[g.leader])]
+                if not bidders.size:
                     continue
-                bids = sorted(
-                    ((self._bid(r, task), r) for r in bidders),
-                    key=lambda br: (-br[0], self._task_dist(br[1], task), br[1].index),
-                )
                 tentative = list(g.members)
-                for value, r in bids:
+                for i in bidders.tolist():
                     if self.satisfied(tentative, task, snap):
                         break
+                    r = snap.robots[i]
                     if not self.admits(tentative, r, task, snap):
                         break  # bids are sorted: a lower one would not be admitted either
-                    tentative.append(r.index)
-                    offers.setdefault(r.index, []).append((value, task.priority, -g.slot, g))
+                    tentative.append(i)
+                    value = float(self._bids[i, g.slot])
+                    offers.setdefault(i, []).append((value, task.priority, -g.slot, g))
             if not offers:
                 return
             for robot, choices in offers.items():
@@ -275,18 +324,23 @@ class LeaderAuction(Policy):
 
     def _segregate(self, snap: Snapshot) -> None:
         """A non-leader that finds an unled task by itself leaves its group (paper 2 §3.1)."""
-        led = {g.slot for g in self.groups.values()}
+        led = np.zeros(len(snap.tasks), dtype=bool)
+        for g in self.groups.values():
+            led[g.slot] = True
+        # a task it knows now and did not know at the last decision, within sensor range,
+        # open and unled
+        found = (
+            np.asarray(snap.known, dtype=bool)
+            & ~np.asarray(self._known, dtype=bool)
+            & (self._dist <= snap.sensor_range)
+            & (self._openv & ~led)[None, :]
+        ).any(axis=1)
         for robot, uid in list(self.group_of.items()):
             g = self.groups.get(uid)
             if g is None or robot == g.leader:
                 continue
-            r = snap.robots[robot]
-            for t in snap.tasks:
-                new = snap.known[robot, t.slot] and not self._known[robot, t.slot]
-                near = self._task_dist(r, t) <= snap.sensor_range
-                if new and near and self._open(t) and t.slot not in led:
-                    self._leave(robot)
-                    break
+            if found[robot]:
+                self._leave(robot)
 
     def _aggregate(self, snap: Snapshot) -> None:
         """A robot with no task for ``aggregation_wait`` ticks joins a group (paper 2 §3.1):

@@ -42,9 +42,11 @@ utility of paper 1's framework (its future work).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Annotated, Literal
 
+import numpy as np
 from pydantic import Field
 
 from baselines.base import Number, Text, register
@@ -61,7 +63,7 @@ from mrta_env.config import shipped_file
 from mrta_env.papers import work_capacity
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
-__all__ = ["GuerreroOliver", "work_capacity", "DEFAULT_MODEL_PATH"]
+__all__ = ["GuerreroOliver", "work_capacity", "work_capacity_table", "DEFAULT_MODEL_PATH"]
 
 DEFAULT_MODEL_PATH = shipped_file("models", "interference_default")
 #: an explicit interference coefficient (per 1000 ticks for I(N), dimensionless in eq. 7):
@@ -72,6 +74,28 @@ OptionalCoefficient = Annotated[
     Coefficient | None,
     Field(description=f"a number -{EXP_BOUND:g} .. {EXP_BOUND:g}, or null (from the model)"),
 ]
+
+
+def work_capacity_table(
+    robots: Sequence[RobotView], tasks: Sequence[TaskView], snap: Snapshot
+) -> np.ndarray:
+    """Paper 1, eq. 2 for every robot of ``robots`` and task of ``tasks``, ``(len(robots),
+    len(tasks))``: ``C V / (2 (C V + d))`` with ``d`` = :meth:`Snapshot.driven_distance`,
+    computed with the same operations in the same order as :func:`work_capacity`, so each
+    entry is the number it gives for that pair."""
+    radius = np.array([r.radius for r in robots], dtype=float)[:, None]
+    cv = (
+        np.array([r.load_capacity for r in robots], dtype=float)
+        * np.array([r.speed for r in robots], dtype=float)
+    )[:, None]
+    depot_distance = np.array([t.depot_distance for t in tasks], dtype=float)[None, :]
+    size = np.array([t.size for t in tasks], dtype=float)[None, :]
+    # mrta_env.geometry.driven_distance, term for term
+    stop_depot = snap.depot_radius + radius + snap.reach
+    stop_object = size + radius + snap.reach
+    d = depot_distance - stop_depot - stop_object
+    d = np.where(d > 0.0, d, 0.0)
+    return cv / (2.0 * (cv + d))  # paper 1, eq. 2
 
 
 @register("guerrero_oliver")
@@ -144,6 +168,18 @@ class GuerreroOliver(LeaderAuction):
         :meth:`LeaderAuction.bid`."""
         return work_capacity(robot.load_capacity, robot.speed, snap.driven_distance(robot, task))
 
+    def bid_matrix(self, robots: Sequence[RobotView], snap: Snapshot) -> np.ndarray:
+        """Every bid at once: paper 1, eq. 2 over robots x task slots in one array operation,
+        the same numbers :meth:`work_capacity` gives pair by pair (a subclass that changes
+        :meth:`bid` or :meth:`work_capacity` is asked pair by pair)."""
+        cls = type(self)
+        if (
+            cls.bid is not LeaderAuction.bid
+            or cls.work_capacity is not GuerreroOliver.work_capacity
+        ):
+            return super().bid_matrix(robots, snap)
+        return work_capacity_table(robots, snap.tasks, snap)
+
     def group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         """groupCapacity of ``members`` for ``task`` (paper 1, eq. 3 / eq. 7), times the
         inter-group factor with ``intergroup``."""
@@ -176,11 +212,13 @@ class GuerreroOliver(LeaderAuction):
         # paper 1, eq. 1: DL_g = taskWorkLoad / groupCapacity <= DL
         if task.deadline is None:
             return False
-        cap = self.group_capacity(members, task, snap)
         dl = task.deadline
         if self.deadline_mode == "remaining":
             dl -= snap.tick - task.appear
-        return cap > 0 and dl > 0 and task.remaining / cap <= dl
+        if dl <= 0:
+            return False  # no group meets it: the group capacity is not needed
+        cap = self.group_capacity(members, task, snap)
+        return cap > 0 and task.remaining / cap <= dl
 
     def admits(self, members: list[int], robot: RobotView, task: TaskView, snap: Snapshot) -> bool:
         if self.interference == "none":

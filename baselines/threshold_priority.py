@@ -19,8 +19,10 @@ aggregation on. Here:
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Annotated
 
+import numpy as np
 from pydantic import Field
 
 from baselines.base import Flag, Integer, Number, register
@@ -78,6 +80,18 @@ class ThresholdPriority(LeaderAuction):
 
     def work_capacity(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
         return float(robot.load_capacity)  # paper 2 §4: workCapacity = load capacity (the bid)
+
+    def bid_matrix(self, robots: Sequence[RobotView], snap: Snapshot) -> np.ndarray:
+        """Every bid at once: each robot's load capacity for every slot (paper 2 §4); a
+        subclass that changes :meth:`bid` or :meth:`work_capacity` is asked pair by pair."""
+        cls = type(self)
+        if (
+            cls.bid is not LeaderAuction.bid
+            or cls.work_capacity is not ThresholdPriority.work_capacity
+        ):
+            return super().bid_matrix(robots, snap)
+        caps = np.array([float(r.load_capacity) for r in robots], dtype=float)
+        return np.repeat(caps[:, None], len(snap.tasks), axis=1)
 
     def th_g(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         caps = [self.work_capacity(snap.robots[m], task, snap) for m in members]

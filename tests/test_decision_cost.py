@@ -1,0 +1,44 @@
+"""The decision-cost bench item (``mrta bench`` item 7) and the array forms the policies use
+for it: each must give the numbers the pair-by-pair definitions give, bit for bit."""
+
+from __future__ import annotations
+
+import mrta_env
+from baselines.guerrero_oliver import GuerreroOliver, work_capacity_table
+from mrta.bench import ITEMS, decisions
+
+
+def test_the_work_capacity_table_is_eq2_pair_by_pair() -> None:
+    env = mrta_env.parallel_env(
+        "deadline",
+        **{"robots": [{"count": 3, "radius": 8.0}, {"count": 2, "radius": 5.0, "load_capacity": 3}],
+           "tasks.count": 4, "tasks.weight": [5, 20]},
+    )  # fmt: skip
+    env.reset(seed=3)
+    snap = env.unwrapped.snapshot()
+    pol = GuerreroOliver()
+    table = work_capacity_table(snap.robots, snap.tasks, snap)
+    for r in snap.robots:
+        for t in snap.tasks:
+            assert table[r.index, t.slot] == pol.work_capacity(r, t, snap)
+    assert len({float(x) for x in table.ravel()}) > 1
+
+
+def test_the_decision_item_reports_growth_and_judges_nothing_when_quick() -> None:
+    assert decisions in ITEMS and decisions.KEY == "decisions"
+    out = decisions.bench_decisions(quick=True, progress=False, policies=("guerrero_oliver", "cts"))
+    assert out["meets_target"] is None and "quick" in out["note"]
+    assert {(r["policy"], r["robots"], r["tasks"]) for r in out["rows"]} == {
+        (p, n, k) for p in ("guerrero_oliver", "cts") for n in (20, 50) for k in (3, 10)
+    }
+    for r in out["rows"]:
+        assert r["calls"] >= 5 and 0 < r["median_s"] <= r["p95_s"] <= r["max_s"]
+    assert len(out["growth"]) == 4
+    rows = decisions.report_rows(out, quick=True)
+    assert len(rows) == 4 and all("growth" in row for row in rows)
+
+
+def test_the_scale_scenario_builds_at_5000_robots() -> None:
+    for preset in ("deadline", "dynamic_assignment"):
+        cfg = mrta_env.load_scenario(preset, decisions.scenario(preset, 5000, 300))
+        assert sum(g.count for g in cfg.robots) == 5000 and cfg.tasks.count == 300
