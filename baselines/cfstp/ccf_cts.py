@@ -3,6 +3,8 @@ cluster-based rules, two phases per time step."""
 
 from __future__ import annotations
 
+import numpy as np
+
 from baselines.cfstp.problem import CFProblem, completion_time
 
 
@@ -19,18 +21,25 @@ def cluster_allocate(p: CFProblem, order: str = "deadline") -> dict[int, int]:
         raise ValueError(f"order={order!r}; allowed: deadline, arrival")
     open_ = [t for t in p.tasks if t.workload > 0]
     picks: dict[int, list[int]] = {}
-    for a in p.free:
-        best = None
-        for t in open_:
-            arr = float(p.arrival[a, t.slot])
-            if not p.now + arr <= t.deadline:
-                continue  # not reachable before the deadline
-            rank = (t.deadline, arr) if order == "deadline" else (arr, t.deadline)
-            key = (bool(t.members), *rank, t.slot)  # unallocated tasks first
-            if best is None or key < best[0]:
-                best = (key, t.slot)
-        if best is not None:
-            picks.setdefault(best[1], []).append(a)
+    free = np.asarray(p.free, dtype=np.int64)
+    if open_ and free.size:
+        slots = np.array([t.slot for t in open_])
+        due = np.array([t.deadline for t in open_], dtype=float)
+        taken = np.array([bool(t.members) for t in open_])
+        arr = p.arrival[np.ix_(free, slots)]
+        # reachable before the deadline (an unknown task's inf arrival never is)
+        cand = p.now + arr <= due[None, :]
+        # the least key (allocated?, deadline, arrival, slot) for CTS, (allocated?, arrival,
+        # deadline, slot) for CCF, one key at a time over each agent's candidates
+        keys = [taken, due, arr] if order == "deadline" else [taken, arr, due]
+        for key in keys:
+            key = np.broadcast_to(key, cand.shape)
+            least = np.where(cand, key, np.inf).min(axis=1, keepdims=True)
+            cand &= key == least
+        has = cand.any(axis=1)
+        best = np.where(cand, slots[None, :], np.iinfo(np.int64).max).min(axis=1)
+        for a, slot in zip(free[has].tolist(), best[has].tolist(), strict=True):
+            picks.setdefault(slot, []).append(a)
     out: dict[int, int] = {}
     for slot, cands in sorted(picks.items()):
         task = p.task(slot)

@@ -24,10 +24,12 @@ def _degree(
     """CFLA's 1-step look-ahead: how many of ``others`` an ECF coalition could still finish on
     time after ``coalition`` finishes ``task`` at ``finish`` (package docstring, "Look-ahead");
     CFLA+ counts only later-or-equal deadlines, each weighted ``2 - z(workload)``."""
-    at_depot = set(coalition) | {
-        a for a in range(len(p.release)) if a not in free and 0 < p.release[a] <= finish
-    }
-    available = sorted(at_depot | set(free))
+    n = len(p.release)
+    is_free = np.zeros(n, dtype=bool)
+    is_free[list(free)] = True
+    at_depot = ~is_free & (p.release > 0) & (p.release <= finish)
+    at_depot[list(coalition)] = True
+    available = np.flatnonzero(at_depot | is_free)
     loads = [t.workload for t in p.tasks if t.workload > 0]
     lo, hi = (min(loads), max(loads)) if loads else (0.0, 0.0)
     degree = 0.0
@@ -37,9 +39,7 @@ def _degree(
         if improved and other.deadline < task.deadline:
             continue  # CFLA+: only tasks due no earlier than ``task``
         k = other.slot
-        arrival = np.where(
-            [a in at_depot for a in range(len(p.release))], p.from_depot[:, k], p.arrival[:, k]
-        )
+        arrival = np.where(at_depot, p.from_depot[:, k], p.arrival[:, k])
         if ecf_coalition(p, other, available, arrival, finish, max_candidates, True) is None:
             continue
         if improved:

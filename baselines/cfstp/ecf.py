@@ -3,7 +3,6 @@ coalition rule of EDF and CFLA (:mod:`baselines.cfstp`)."""
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from itertools import combinations
 
@@ -36,15 +35,24 @@ def ecf_coalition(
     With a value that never falls when an agent joins (``value.monotone``, eq. 2 summed), no
     coalition finishes on time unless all the candidates together do: that is checked first."""
     arrival = p.arrival[:, task.slot] if arrival is None else arrival
-    pool = list(p.free if agents is None else agents)
-    absolute = {a: start + float(arrival[a]) for a in pool}
+    pool = np.asarray(p.free if agents is None else agents, dtype=np.int64).reshape(-1)
+    when = start + np.asarray(arrival, dtype=float)[pool]
     # CFLA's step 1: the agents that reach the task before its deadline
-    cands = [a for a in pool if math.isfinite(absolute[a]) and p.now + absolute[a] <= task.deadline]
-    cands.sort(key=lambda a: (absolute[a], a))
+    ok = np.isfinite(when) & (p.now + when <= task.deadline)
+    pool, when = pool[ok], when[ok]
+    if max_candidates is not None and pool.size > max_candidates:
+        # the earliest-arriving ones (ties: lowest index): all that arrive before the
+        # max_candidates-th arrival, then those at it
+        cut = np.partition(when, max_candidates - 1)[max_candidates - 1]
+        keep = when <= cut
+        pool, when = pool[keep], when[keep]
+    order = np.lexsort((pool, when))
     if max_candidates is not None:
-        cands = cands[:max_candidates]
+        order = order[:max_candidates]
+    cands = pool[order].tolist()
     if not cands:
         return None
+    absolute = dict(zip(cands, when[order].tolist(), strict=True))
     slot, work, due = task.slot, task.workload, task.deadline - p.now
     if getattr(p.value, "monotone", False):
         everyone = _finish(cands, [absolute[a] for a in cands], slot, work, p.value)

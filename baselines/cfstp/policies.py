@@ -4,9 +4,9 @@ into actions; ``edf``, ``cfla``, ``ccf`` and ``cts`` are registered here."""
 
 from __future__ import annotations
 
-import math
 from typing import Annotated, Any, Literal
 
+import numpy as np
 from pydantic import Field
 
 from baselines.base import Flag, Integer, Number, Policy, Text, register
@@ -125,14 +125,14 @@ class CFSTPPolicy(Policy):
 
     def _late(self, p: CFProblem) -> dict[int, int]:
         """The free agents' late objects: each goes to the one it reaches first."""
-        late = late_tasks(p)
-        out = {}
-        for a in p.free:
-            options = [(p.arrival[a, t.slot], t.slot) for t in late]
-            options = [o for o in options if math.isfinite(o[0])]
-            if options:
-                out[a] = min(options)[1]
-        return out
+        late = sorted(t.slot for t in late_tasks(p))
+        free = np.asarray(p.free, dtype=np.int64)
+        if not late or not free.size:
+            return {}
+        arr = p.arrival[np.ix_(free, late)]
+        first = arr.argmin(axis=1)  # the earliest reached, ties to the lowest slot
+        reach = np.isfinite(arr[np.arange(free.size), first])
+        return {int(a): late[j] for a, j in zip(free[reach], first[reach].tolist(), strict=True)}
 
     def _actions(self, env: Any, snap: Snapshot) -> dict[str, int]:
         K = len(snap.tasks)

@@ -12,7 +12,7 @@ from itertools import accumulate
 
 import numpy as np
 
-from baselines.guerrero_oliver import GuerreroOliver
+from baselines.guerrero_oliver import GuerreroOliver, work_capacity_table
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
 INF = math.inf
@@ -70,8 +70,10 @@ def completion_time(
     at ``slot``: between consecutive arrivals the agents already there work at their coalition
     value (Ramchurn et al. 2010's model; the sub-coalitions' work of the reference
     implementation); ``inf`` if they never finish."""
-    order = sorted(range(len(members)), key=lambda j: (arrivals[j], members[j]))
-    return _finish([members[j] for j in order], [arrivals[j] for j in order], slot, workload, value)
+    m = np.asarray(members, dtype=np.int64).reshape(-1)
+    a = np.asarray(arrivals, dtype=float).reshape(-1)
+    order = np.lexsort((m, a))  # by arrival, ties by agent
+    return _finish(m[order].tolist(), a[order].tolist(), slot, workload, value)
 
 
 def _finish(members: Sequence[int], arrivals: Sequence[float], slot: int, workload: float,
@@ -106,8 +108,12 @@ def with_allocation(p: CFProblem, allocation: Mapping[int, int]) -> CFProblem:
     completion time."""
     tasks = []
     release = p.release.copy()
+    joining: dict[int, list[int]] = {}
+    for a, slot in allocation.items():
+        joining.setdefault(slot, []).append(a)
     for t in p.tasks:
-        joined = [a for a, s in allocation.items() if s == t.slot and a not in t.members]
+        had = set(t.members)
+        joined = [a for a in joining.get(t.slot, ()) if a not in had]
         members = tuple(sorted((*t.members, *joined)))
         tasks.append(CFTask(t.slot, t.workload, t.deadline, members))
         if members:
@@ -126,16 +132,17 @@ def late_tasks(p: CFProblem) -> list[CFTask]:
     its members and the free agents from where they are, the agents busy elsewhere from the
     depot once they should be free (the ``serve_late`` targets)."""
     out = []
-    free = set(p.free)
+    n = len(p.release)
+    free = np.zeros(n, dtype=bool)
+    free[list(p.free)] = True
+    everyone = np.arange(n)
     for t in p.tasks:
         if t.workload <= 0:
             continue
         k = t.slot
-        everyone = list(range(len(p.release)))
-        arrivals = [
-            p.arrival[a, k] if a in free or a in t.members else p.release[a] + p.from_depot[a, k]
-            for a in everyone
-        ]
+        here = free.copy()
+        here[list(t.members)] = True
+        arrivals = np.where(here, p.arrival[:, k], p.release + p.from_depot[:, k])
         finish = completion_time(everyone, arrivals, k, t.workload, p.value)
         if p.now + finish > t.deadline:
             out.append(t)
@@ -156,8 +163,15 @@ class SnapshotValue:
         self.model = capacity.model
         if capacity.intergroup is not None:
             raise ValueError("the CFSTP coalition value has no inter-group term")
-        # paper 1, eq. 2, per task slot and robot
-        self._wc = [[capacity.work_capacity(r, t, snap) for r in snap.robots] for t in snap.tasks]
+        # paper 1, eq. 2, per task slot and robot (one array operation unless a subclass
+        # changes the work capacity)
+        if type(capacity).work_capacity is GuerreroOliver.work_capacity:
+            table = work_capacity_table(snap.robots, snap.tasks, snap)
+            self._wc = table.T.tolist()
+        else:
+            self._wc = [
+                [capacity.work_capacity(r, t, snap) for r in snap.robots] for t in snap.tasks
+            ]
         self._d = [t.depot_distance for t in snap.tasks]
         self._term: dict[tuple[int, int], float] = {}
         #: the value never falls when an agent joins (eq. 2 summed): lets the ECF search prune
@@ -170,6 +184,8 @@ class SnapshotValue:
     def prefix(self, slot: int, members: Sequence[int]) -> list[float]:
         """The values of ``members[:1]``, ``members[:2]``, ... at ``slot``."""
         col = self._wc[slot]
+        if self.kind == "none":
+            return list(accumulate(col[m] for m in members))  # paper 1, eq. 2 summed
         totals = accumulate(col[m] for m in members)
         return [self._group(slot, total, n) for n, total in enumerate(totals, 1)]
 
@@ -223,6 +239,71 @@ def _arrival(robot: RobotView, task: TaskView, snap: Snapshot) -> float:
     return _ticks(_approach(robot, task.x, task.y, task.size, snap.reach), robot.speed)
 
 
+def _ticks_array(distance: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """:func:`_ticks` elementwise (the same operations; ``+ 0.0`` turns ``ceil``'s -0.0 into
+    the 0.0 that ``float(math.ceil(...))`` gives)."""
+    d = np.where(distance > 0.0, distance, 0.0)
+    return np.ceil(d / np.maximum(speed, 1e-12) - 1e-9) + 0.0
+
+
+def _near_integer(distance: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """Where a distance computed with ``np.hypot`` could round, through :func:`_ticks`, to
+    another tick count than ``math.hypot``'s (they may differ in the last bit): the quotient
+    within 1e-6 of an integer. Those entries are recomputed pair by pair."""
+    x = distance / np.maximum(speed, 1e-12) - 1e-9
+    return (distance > -1e-6) & (np.abs(x - np.rint(x)) < 1e-6)
+
+
+def _arrival_table(snap: Snapshot, slots: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_arrival` and the from-depot ticks of every robot at each of ``slots``, as
+    ``(n, len(slots))`` arrays with the numbers the pair-by-pair functions give."""
+    robots, tasks = snap.robots, [snap.tasks[k] for k in slots]
+    n, m = len(robots), len(tasks)
+    if not n or not m:
+        return np.full((n, m), INF), np.full((n, m), INF)
+    rx = np.array([r.x for r in robots])[:, None]
+    ry = np.array([r.y for r in robots])[:, None]
+    radius = np.array([r.radius for r in robots])[:, None]
+    speed = np.array([r.speed for r in robots])[:, None]
+    load = np.array([r.load for r in robots])[:, None]
+    assignment = np.array([-1 if r.assignment is None else r.assignment for r in robots])[:, None]
+    working = np.array([r.status in ("loading", "to_depot", "unloading") for r in robots])[:, None]
+    tx = np.array([t.x for t in tasks])[None, :]
+    ty = np.array([t.y for t in tasks])[None, :]
+    size = np.array([t.size for t in tasks])[None, :]
+    depot_distance = np.array([t.depot_distance for t in tasks])[None, :]
+    known = np.asarray(snap.known, dtype=bool)[:, list(slots)]
+    # Snapshot.driven_distance (mrta_env.geometry.driven_distance), term for term
+    driven = (
+        depot_distance - (snap.depot_radius + radius + snap.reach) - (size + radius + snap.reach)
+    )
+    drive = _ticks_array(driven, speed)
+    # _approach
+    dx = np.abs(rx - tx) - size
+    dy = np.abs(ry - ty) - size
+    approach = (
+        np.hypot(np.where(dx > 0.0, dx, 0.0), np.where(dy > 0.0, dy, 0.0)) - radius - snap.reach
+    )
+    to_task = _ticks_array(approach, speed)
+    # _to_depot
+    depot = (
+        np.hypot(rx - snap.depot[0], ry - snap.depot[1]) - snap.depot_radius - radius - snap.reach
+    )
+    to_depot = _ticks_array(depot, speed)
+    mine = assignment == np.asarray(slots)[None, :]
+    arrival = np.where((load > 0) & ~mine, (to_depot + load) + drive, to_task)
+    arrival = np.where(mine & working, 0.0, arrival)
+    arrival = np.where(known, arrival, INF)
+    from_depot = np.where(known, drive, INF)
+    # the entries where math.hypot and np.hypot could round to another tick: pair by pair
+    unsure = _near_integer(approach, speed) | _near_integer(
+        depot, np.broadcast_to(speed, depot.shape)
+    )
+    for i, j in zip(*np.nonzero(unsure & known), strict=True):
+        arrival[i, j] = _arrival(robots[i], tasks[j], snap)
+    return arrival, from_depot
+
+
 def build_problem(
     snap: Snapshot,
     allocation: Mapping[int, int],
@@ -235,13 +316,11 @@ def build_problem(
     arrival = np.full((n, K), INF)
     from_depot = np.full((n, K), INF)
     tasks = []
+    slots = [t.slot for t in snap.tasks if t.open]
+    arrival[:, slots], from_depot[:, slots] = _arrival_table(snap, slots)
     for t in snap.tasks:
         if not t.open:
             continue
-        for r in snap.robots:
-            arrival[r.index, t.slot] = _arrival(r, t, snap)
-            if snap.known[r.index, t.slot]:
-                from_depot[r.index, t.slot] = _ticks(snap.driven_distance(r, t), r.speed)
         due = snap.ticks if t.deadline is None else t.appear + t.deadline - slack
         tasks.append(CFTask(t.slot, float(t.remaining), float(due)))
     empty = CFProblem(
