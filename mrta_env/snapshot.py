@@ -142,27 +142,46 @@ def take_snapshot(world) -> Snapshot:  # world: mrta_env.world.World (kept untyp
     """Build a :class:`Snapshot` of ``world`` now."""
     RF, RI, TF, TI = world.RF, world.RI, world.TF, world.TI
     comps = world.comm_components()
+    # each column as a Python list once (not one numpy scalar per robot and field): floats
+    # and ints already
+    task_of = RI[:, RobotInt.TASK].tolist()
     members: dict[int, list[int]] = {}
-    for i, a in enumerate(RI[:, RobotInt.TASK]):
+    for i, a in enumerate(task_of):
         if a >= 0:
             members.setdefault(int(a), []).append(i)
+    columns = zip(
+        range(world.n),
+        RF[:, RobotFloat.X].tolist(),
+        RF[:, RobotFloat.Y].tolist(),
+        RF[:, RobotFloat.VX].tolist(),
+        RF[:, RobotFloat.VY].tolist(),
+        RF[:, RobotFloat.RADIUS].tolist(),
+        RI[:, RobotInt.CAPACITY].tolist(),
+        RF[:, RobotFloat.SPEED].tolist(),
+        RI[:, RobotInt.LOAD].tolist(),
+        RI[:, RobotInt.STATUS].tolist(),
+        task_of,
+        np.asarray(comps).tolist(),
+        RI[:, RobotInt.NEEDS_DECISION].tolist(),
+        strict=True,
+    )
     robots = tuple(
         RobotView(
             index=i,
-            x=float(RF[i, RobotFloat.X]),
-            y=float(RF[i, RobotFloat.Y]),
-            vx=float(RF[i, RobotFloat.VX]),
-            vy=float(RF[i, RobotFloat.VY]),
-            radius=float(RF[i, RobotFloat.RADIUS]),
-            load_capacity=int(RI[i, RobotInt.CAPACITY]),
-            speed=float(RF[i, RobotFloat.SPEED]),
-            load=int(RI[i, RobotInt.LOAD]),
-            status=STATUS_NAMES[int(RI[i, RobotInt.STATUS])],
-            assignment=None if RI[i, RobotInt.TASK] < 0 else int(RI[i, RobotInt.TASK]),
-            component=int(comps[i]),
-            needs_decision=bool(RI[i, RobotInt.NEEDS_DECISION]),
+            x=x,
+            y=y,
+            vx=vx,
+            vy=vy,
+            radius=radius,
+            load_capacity=capacity,
+            speed=speed,
+            load=load,
+            status=STATUS_NAMES[status],
+            assignment=None if task < 0 else task,
+            component=int(comp),
+            needs_decision=bool(decide),
         )
-        for i in range(world.n)
+        for i, x, y, vx, vy, radius, capacity, speed, load, status, task, comp, decide in columns
     )
     kind = world.kind.name
     tasks = tuple(
