@@ -26,6 +26,7 @@ eq. 1-4), and may add leader-to-leader negotiation (paper 2 §3.2).
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Annotated, Any
@@ -37,7 +38,11 @@ from baselines.base import Flag, Integer, Policy
 from mrta_env.actions import KEEP, release, serve
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
-__all__ = ["Group", "LeaderAuction"]
+__all__ = ["Group", "LeaderAuction", "HEAP_KINDS"]
+
+#: aggregation keeps one heap of group needs per kind of waiting robot (component and known
+#: tasks) up to this many kinds; beyond, each robot compares the groups it may join
+HEAP_KINDS = 16
 
 
 @dataclass
@@ -345,27 +350,87 @@ class LeaderAuction(Policy):
     def _aggregate(self, snap: Snapshot) -> None:
         """A robot with no task for ``aggregation_wait`` ticks joins a group (paper 2 §3.1):
         it offers itself to the leaders of its component; the one whose group is furthest
-        from its stop rule takes it."""
-        comps = snap.components
-        for r in self._free(snap):
-            since = self._free_since.get(r.index, snap.tick)
-            if snap.tick - since < self.aggregation_wait:
+        from its stop rule takes it (highest :meth:`need`, ties: lowest slot), robots in index
+        order.
+
+        A group's need is computed again only when it gains a robot (every group's, if
+        :meth:`_need_is_local` says a need depends on the other groups too); robots that may
+        join the same groups (same component, same known tasks) share a heap of the groups'
+        needs, so a robot's choice costs a heap operation, not a pass over the groups."""
+        groups = list(self.groups.values())
+        if not groups:
+            return
+        waiting = np.array(
+            [
+                r.index
+                for r in self._free(snap)
+                if snap.tick - self._free_since.get(r.index, snap.tick) >= self.aggregation_wait
+            ],
+            dtype=np.int64,
+        )
+        if not waiting.size:
+            return
+        comps = np.asarray(snap.components)
+        slots = np.array([g.slot for g in groups])
+        lead_comp = comps[[g.leader for g in groups]]
+        # which groups each waiting robot may join: its component's, of tasks it knows
+        may = (comps[waiting][:, None] == lead_comp[None, :]) & np.asarray(snap.known)[waiting][
+            :, slots
+        ]
+        kinds, kind_of = np.unique(may, axis=0, return_inverse=True)
+        kind_of = kind_of.reshape(-1)
+        local = self._need_is_local()
+        needs: dict[int, float] = {}  # group position -> its need now
+
+        def need(j: int) -> float:
+            if j not in needs:
+                g = groups[j]
+                needs[j] = self.need(g.members, snap.tasks[g.slot], snap)
+            return needs[j]
+
+        # per kind of robot, a heap of (-need, slot, group position, version): the top entry
+        # whose version is the group's current one is the group a robot joins
+        heaps: dict[int, list[tuple[float, int, int, int]]] = {}
+        version = [0] * len(groups)
+        use_heaps = local and len(kinds) <= HEAP_KINDS
+        for w, r in enumerate(waiting.tolist()):
+            kind = int(kind_of[w])
+            options = np.flatnonzero(kinds[kind]).tolist()
+            if not options:
                 continue
-            leaders = [
-                g for g in self.groups.values()
-                if comps[g.leader] == comps[r.index] and snap.known[r.index, g.slot]
-            ]  # fmt: skip
-            if not leaders:
-                continue
-            g = max(
-                leaders, key=lambda g: (self.need(g.members, snap.tasks[g.slot], snap), -g.slot)
-            )
-            g.members.append(r.index)
-            self.group_of[r.index] = g.uid
+            if use_heaps:
+                heap = heaps.get(kind)
+                if heap is None:
+                    heap = [(-need(j), int(slots[j]), j, version[j]) for j in options]
+                    heapq.heapify(heap)
+                    heaps[kind] = heap
+                while heap[0][3] != version[heap[0][2]]:
+                    heapq.heappop(heap)  # an entry made before its group last changed
+                best = heap[0][2]
+            else:
+                best = max(options, key=lambda j: (need(j), -int(slots[j])))
+            g = groups[best]
+            g.members.append(r)
+            self.group_of[r] = g.uid
+            if local:
+                needs.pop(best, None)
+            else:
+                needs.clear()
+            if use_heaps:
+                version[best] += 1
+                entry = (-need(best), int(slots[best]), best, version[best])
+                for k, other in heaps.items():
+                    if kinds[k][best]:
+                        heapq.heappush(other, entry)
 
     def need(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         """How much a group still needs robots (for aggregation); default: work per member."""
         return task.remaining / max(1, len(members))
+
+    def _need_is_local(self) -> bool:
+        """Whether a group's :meth:`need` depends only on its own members and task (so that
+        aggregation recomputes only the need of the group that gained a robot)."""
+        return type(self).need is LeaderAuction.need
 
     def _actions(self, env: Any, snap: Snapshot) -> dict[str, int]:
         K = len(snap.tasks)

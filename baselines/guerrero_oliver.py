@@ -238,3 +238,13 @@ class GuerreroOliver(LeaderAuction):
     def need(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         cap = self.group_capacity(members, task, snap)
         return task.remaining / cap if cap > 0 else float("inf")
+
+    def _need_is_local(self) -> bool:
+        # the inter-group factor reads the other groups' sizes
+        cls = type(self)
+        return (
+            self.intergroup is None
+            and cls.need is GuerreroOliver.need
+            and cls.group_capacity is GuerreroOliver.group_capacity
+            and cls._group_capacity is GuerreroOliver._group_capacity
+        )

@@ -108,6 +108,10 @@ class ThresholdPriority(LeaderAuction):
     def need(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         return self.th_g(members, task, snap)
 
+    def _need_is_local(self) -> bool:
+        cls = type(self)
+        return cls.need is ThresholdPriority.need and cls.th_g is ThresholdPriority.th_g
+
     def negotiate(self, snap: Snapshot) -> None:
         """Leader-to-leader negotiation with preemption (paper 2 §3.2)."""
         if not self.preemption:

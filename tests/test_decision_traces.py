@@ -30,7 +30,9 @@ from typing import Any
 import pytest
 
 import mrta_env
+from baselines import coalition
 from baselines.base import make
+from baselines.threshold_priority import ThresholdPriority
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_golden import version_drift  # noqa: E402
@@ -84,6 +86,40 @@ for _key, _params in (("tp_default", {}), ("tp_preemption", {"preemption": True}
     for _n, _seed in ((5, 0), (12, 1), (20, 2)):
         _over = {} if _n == 5 else {"robots.1.count": _n - 4}
         CASES[f"{_key}_n{_n}"] = ("threshold_priority", _params, "priorities", _over, _seed, 60)
+# aggregation (robots free for a while join the neediest group) and segregation, with one
+# comm component and with several, and with preemption
+CASES["tp_aggregation_n12"] = (
+    "threshold_priority",
+    {"aggregation_wait": 50},
+    "priorities",
+    {"robots.1.count": 8},
+    5,
+    60,
+)
+CASES["tp_aggregation_comm_n20"] = (
+    "threshold_priority",
+    {"aggregation_wait": 100},
+    "priorities",
+    {"robots.1.count": 16, "world.comm_range": 120.0},
+    6,
+    60,
+)
+CASES["tp_aggregation_preemption_n16"] = (
+    "threshold_priority",
+    {"aggregation_wait": 100, "preemption": True},
+    "priorities",
+    {"robots.1.count": 12},
+    7,
+    60,
+)
+CASES["tp_aggregation_deadline_n30"] = (
+    "threshold_priority",
+    {"aggregation_wait": 0},
+    "deadline",
+    {"robots.0.count": 30, "tasks.count": 4},
+    8,
+    60,
+)
 for _n, _comm, _seed in ((10, None, 0), (15, 3.0, 1), (20, 2.0, 2)):
     CASES[f"cbaa_n{_n}_comm{_comm}"] = (
         "cbaa",
@@ -151,6 +187,31 @@ def test_decisions_unchanged(name: str) -> None:
         assert have == want, f"{name}: the decision at step {step} differs"
     assert len(got["steps"]) == len(expected["steps"])
     assert got["counters"] == expected["counters"]
+
+
+class _OwnNeed(ThresholdPriority):
+    """A subclass with its own :meth:`need` (the same numbers): aggregation may not assume a
+    group's need depends on its own members only, and recomputes every need."""
+
+    def need(self, members, task, snap):
+        return super().need(members, task, snap)
+
+
+@pytest.mark.parametrize("name", ["tp_aggregation_comm_n20", "tp_aggregation_deadline_n30"])
+@pytest.mark.parametrize("variant", ["compare", "own_need"])
+def test_aggregation_decides_alike_on_every_path(
+    name: str, variant: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Aggregation's heaps, its pass over the groups (more kinds of robots than
+    ``HEAP_KINDS``) and its path for a need that is not local make the same decisions."""
+    if version_drift() and os.environ.get("MRTA_GOLDEN_STRICT") != "1":
+        pytest.skip("decision traces are bit-exact for constraints.txt's versions")
+    if variant == "compare":
+        monkeypatch.setattr(coalition, "HEAP_KINDS", 0)
+    else:
+        monkeypatch.setitem(globals(), "make", lambda _name, **kw: _OwnNeed(**kw))
+        assert not _OwnNeed()._need_is_local()
+    assert trace(name) == _traces()["cases"][name]
 
 
 def test_traces_exercise_the_protocols() -> None:
