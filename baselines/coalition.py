@@ -377,8 +377,11 @@ class LeaderAuction(Policy):
         may = (comps[waiting][:, None] == lead_comp[None, :]) & np.asarray(snap.known)[waiting][
             :, slots
         ]
-        kinds, kind_of = np.unique(may, axis=0, return_inverse=True)
-        kind_of = kind_of.reshape(-1)
+        if (may == may[:1]).all():  # one kind (one component, tasks known to all)
+            kinds, kind_of = may[:1], np.zeros(len(waiting), dtype=np.int64)
+        else:
+            kinds, kind_of = np.unique(may, axis=0, return_inverse=True)
+            kind_of = kind_of.reshape(-1)
         local = self._need_is_local()
         needs: dict[int, float] = {}  # group position -> its need now
 

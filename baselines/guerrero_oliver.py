@@ -178,7 +178,37 @@ class GuerreroOliver(LeaderAuction):
             or cls.work_capacity is not GuerreroOliver.work_capacity
         ):
             return super().bid_matrix(robots, snap)
-        return work_capacity_table(robots, snap.tasks, snap)
+        return self._capacities(snap)[[r.index for r in robots]]
+
+    def _capacities(self, snap: Snapshot) -> np.ndarray:
+        """Paper 1, eq. 2 of every robot for every task slot of ``snap`` (computed once per
+        snapshot: a snapshot never changes)."""
+        cached = getattr(self, "_capacity_table", None)
+        if cached is None or cached[0] is not snap:
+            cached = (snap, work_capacity_table(snap.robots, snap.tasks, snap))
+            self._capacity_table = cached
+        return cached[1]
+
+    def _term(self, kind: str, n: int, d: float) -> float:
+        """The interference model's I(N) (``"interference"``), marginal I(N) - I(N-1)
+        (``"marginal"``) or eq. 7 factor (``"exponential"``) at ``n`` robots and distance
+        ``d``, remembered (the model is immutable)."""
+        owner, cache = self.__dict__.get("_terms", (None, {}))
+        if owner is not self.model or len(cache) > 100_000:
+            owner, cache = self.model, {}  # a model set since, or a full cache: start again
+            self._terms = (owner, cache)
+        key = (kind, n, d)
+        value = cache.get(key)
+        if value is None:
+            assert self.model is not None
+            if kind == "interference":
+                value = self.model.interference(n, d)
+            elif kind == "marginal":
+                value = self.model.marginal_interference(n, d)
+            else:
+                value = self.model.exponential_factor(n, d)
+            cache[key] = value
+        return value
 
     def group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         """groupCapacity of ``members`` for ``task`` (paper 1, eq. 3 / eq. 7), times the
@@ -188,12 +218,16 @@ class GuerreroOliver(LeaderAuction):
 
     def _group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         d = task.depot_distance
-        total = sum(self.work_capacity(snap.robots[m], task, snap) for m in members)
+        if type(self).work_capacity is GuerreroOliver.work_capacity:
+            # the same eq. 2 numbers, summed in the same order
+            total = sum(self._capacities(snap)[members, task.slot].tolist())
+        else:
+            total = sum(self.work_capacity(snap.robots[m], task, snap) for m in members)
         n = len(members)
         if self.interference == "polynomial":
-            return total - self.model.interference(n, d)  # eq. 3-4
+            return total - self._term("interference", n, d)  # eq. 3-4
         if self.interference == "exponential":
-            return total * self.model.exponential_factor(n, d)  # eq. 7
+            return total * self._term("exponential", n, d)  # eq. 7
         return total
 
     # ------------------------------------------------------------------ inter-group utility
@@ -226,8 +260,8 @@ class GuerreroOliver(LeaderAuction):
         n = len(members) + 1
         if self.interference == "polynomial":
             # paper 1, eq. 5 with eq. 4: workCapacity_N - (α (2N - 1) + β) > 0
-            marginal = self.work_capacity(robot, task, snap) - self.model.marginal_interference(
-                n, task.depot_distance
+            marginal = self.work_capacity(robot, task, snap) - self._term(
+                "marginal", n, task.depot_distance
             )
         else:  # paper 1, eq. 5 with eq. 7: groupCapacity(N) - groupCapacity(N - 1) > 0
             marginal = self.group_capacity(members + [robot.index], task, snap) - (

@@ -94,7 +94,11 @@ class ThresholdPriority(LeaderAuction):
         return np.repeat(caps[:, None], len(snap.tasks), axis=1)
 
     def th_g(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
-        caps = [self.work_capacity(snap.robots[m], task, snap) for m in members]
+        if type(self).work_capacity is ThresholdPriority.work_capacity:
+            robots = snap.robots
+            caps = [float(robots[m].load_capacity) for m in members]  # paper 2 §4
+        else:
+            caps = [self.work_capacity(snap.robots[m], task, snap) for m in members]
         return group_threshold(task.priority, task.remaining, caps)
 
     def satisfied(self, members: list[int], task: TaskView, snap: Snapshot) -> bool:
