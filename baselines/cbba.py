@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.sparse.csgraph import shortest_path
+from scipy.sparse.csgraph import connected_components, shortest_path
 
 from baselines.base import register
 from baselines.dynamic import DynamicAllocation
@@ -109,9 +109,29 @@ def round_bound(adjacency: ArrayLike, n_tasks: int) -> int:
     n = adj.shape[0]
     if n == 0 or n_tasks == 0:
         return 0
-    hops = shortest_path(adj & ~np.eye(n, dtype=bool), directed=False, unweighted=True)
-    diameter = int(hops[np.isfinite(hops)].max())
-    return min(n, n_tasks) * max(diameter, 1)
+    return min(n, n_tasks) * max(_diameter(adj & ~np.eye(n, dtype=bool)), 1)
+
+
+def _diameter(adj: np.ndarray) -> int:
+    """The largest hop diameter of the components of the graph ``adj`` (no self-loops). A
+    component whose agents all hear each other has diameter 1 (checked from the degrees, in
+    O(n^2)); the others by breadth-first search from every agent."""
+    degree = adj.sum(axis=1)
+    if (degree == adj.shape[0] - 1).all():
+        return int(adj.shape[0] > 1)  # one complete graph
+    count, labels = connected_components(adj, directed=False)
+    sizes = np.bincount(labels, minlength=count)
+    diameter = 0
+    for c in range(count):
+        if sizes[c] <= 1:
+            continue
+        members = np.flatnonzero(labels == c)
+        if (degree[members] == sizes[c] - 1).all():
+            diameter = max(diameter, 1)  # complete: everyone is one hop from everyone
+            continue
+        hops = shortest_path(adj[np.ix_(members, members)], directed=False, unweighted=True)
+        diameter = max(diameter, int(hops.max()))
+    return diameter
 
 
 def cbaa(scores: ArrayLike, adjacency: ArrayLike, max_rounds: int | None = None) -> CBAAResult:

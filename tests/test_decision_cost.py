@@ -42,3 +42,21 @@ def test_the_scale_scenario_builds_at_5000_robots() -> None:
     for preset in ("deadline", "dynamic_assignment"):
         cfg = mrta_env.load_scenario(preset, decisions.scenario(preset, 5000, 300))
         assert sum(g.count for g in cfg.robots) == 5000 and cfg.tasks.count == 300
+
+
+def test_the_cbaa_bound_uses_the_graphs_diameter() -> None:
+    """round_bound's diameter (complete components from their degrees, the others by
+    breadth-first search) is the all-pairs shortest paths' largest finite hop count."""
+    import numpy as np
+    from scipy.sparse.csgraph import shortest_path
+
+    from baselines.cbba import round_bound
+
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        n = int(rng.integers(1, 25))
+        adj = rng.random((n, n)) < rng.random()
+        adj = adj | adj.T
+        hops = shortest_path(adj & ~np.eye(n, dtype=bool), directed=False, unweighted=True)
+        diameter = int(hops[np.isfinite(hops)].max())
+        assert round_bound(adj, 7) == min(n, 7) * max(diameter, 1)
