@@ -26,7 +26,7 @@ import numpy as np
 from pydantic import Field
 
 from baselines.base import Flag, Integer, Number, register
-from baselines.coalition import LeaderAuction
+from baselines.coalition import Group, LeaderAuction
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
 __all__ = ["ThresholdPriority", "group_threshold", "group_energy", "transfer_allowed"]
@@ -120,6 +120,14 @@ class ThresholdPriority(LeaderAuction):
         """Leader-to-leader negotiation with preemption (paper 2 §3.2)."""
         if not self.preemption:
             return
+        cls = type(self)
+        if (
+            cls.work_capacity is ThresholdPriority.work_capacity
+            and cls.th_g is ThresholdPriority.th_g
+            and cls.energy is ThresholdPriority.energy
+        ):
+            self._negotiate_by_capacity(snap)
+            return
         comps = snap.components
         moved = True
         budget = len(snap.robots) * max(1, len(self.groups))  # a guard; eq. 4 ends it first
@@ -167,3 +175,101 @@ class ThresholdPriority(LeaderAuction):
                     self.group_of[robot] = g1.uid
                     self.stats.transfers += 1
                     moved = True
+
+    def _negotiate_by_capacity(self, snap: Snapshot) -> None:
+        """:meth:`negotiate` when a work capacity is the robot's load capacity (paper 2 §4):
+        the same rounds and the same transfers, with each group's energies from its size and
+        its capacity total. Load capacities are integers, so every total is exact in any
+        order and a group's total without a robot is its total less that robot's capacity;
+        the robots of one group with the same capacity then bid alike (eq. 3) and pass or fail
+        eq. 4 alike, and of those only the lowest index can win, so each group offers one
+        candidate per capacity and component instead of every member."""
+        comps = snap.components
+        cap = [float(r.load_capacity) for r in snap.robots]
+        totals: dict[int, float] = {}
+        offers: dict[int, dict[int, dict[float, int]]] = {}
+
+        def total(g: Group) -> float:
+            if g.uid not in totals:
+                totals[g.uid] = sum(cap[m] for m in g.members)
+            return totals[g.uid]
+
+        def offered(g: Group) -> dict[int, dict[float, int]]:
+            # component -> capacity -> lowest index of a member that is not the leader
+            if g.uid not in offers:
+                out: dict[int, dict[float, int]] = {}
+                for m in g.members:
+                    if m != g.leader:
+                        by_cap = out.setdefault(int(comps[m]), {})
+                        if cap[m] not in by_cap or m < by_cap[cap[m]]:
+                            by_cap[cap[m]] = m
+                offers[g.uid] = out
+            return offers[g.uid]
+
+        giving_of: dict[tuple[int, int], tuple[float, list[tuple[float, int, float, float]]]] = {}
+
+        def giving(
+            g: Group, comp: int, candidates: dict[float, int]
+        ) -> tuple[float, list[tuple[float, int, float, float]]]:
+            # the giving group's energy, and per candidate its energy without it and its bid
+            key = (g.uid, comp)
+            if key not in giving_of:
+                t = snap.tasks[g.slot]
+                n, tot = len(g.members), total(g)
+                bids = []
+                for c, robot in candidates.items():
+                    e_new = energy(n - 1, tot - c, t)
+                    bids.append((c, robot, e_new, c * e_new))  # paper 2, eq. 3
+                giving_of[key] = (energy(n, tot, t), bids)
+            return giving_of[key]
+
+        def energy(size: int, capacity: float, task: TaskView) -> float:
+            # paper 2, eq. 2 with eq. 1 (the group's capacity total given)
+            return group_energy(size, group_threshold(task.priority, task.remaining, [capacity]))
+
+        moved = True
+        budget = len(snap.robots) * max(1, len(self.groups))  # a guard; eq. 4 ends it first
+        while moved and budget > 0:
+            moved = False
+            budget -= 1
+            for g1 in sorted(
+                self.groups.values(), key=lambda g: (-snap.tasks[g.slot].priority, g.slot)
+            ):
+                t1 = snap.tasks[g1.slot]
+                if self.satisfied(g1.members, t1, snap):
+                    continue
+                n1, total1 = len(g1.members), total(g1)
+                e1 = energy(n1, total1, t1)
+                e1_new_of: dict[float, float] = {}
+                c1 = int(comps[g1.leader])
+                best = None
+                for g2 in self.groups.values():
+                    t2 = snap.tasks[g2.slot]
+                    # only from tasks of equal or lower priority, inside g1's component
+                    if g2 is g1 or t2.priority > t1.priority:
+                        continue
+                    candidates = offered(g2).get(c1)
+                    if not candidates:
+                        continue
+                    e2, bids = giving(g2, c1, candidates)
+                    for c, robot, e2_new, b in bids:
+                        if c not in e1_new_of:
+                            e1_new_of[c] = energy(n1 + 1, total1 + c, t1)
+                        e1_new = e1_new_of[c]
+                        if not transfer_allowed(e1, e2, e1_new, e2_new, self.overhead):
+                            continue  # paper 2, eq. 4
+                        key = (b, -robot)
+                        if best is None or key > best[0]:
+                            best = (key, robot, g2)
+                if best is not None:
+                    _, robot, g2 = best
+                    g2.members.remove(robot)
+                    g1.members.append(robot)
+                    self.group_of[robot] = g1.uid
+                    self.stats.transfers += 1
+                    moved = True
+                    for uid in (g1.uid, g2.uid):
+                        totals.pop(uid, None)
+                        offers.pop(uid, None)
+                        for key in [k for k in giving_of if k[0] == uid]:
+                            del giving_of[key]

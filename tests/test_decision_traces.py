@@ -214,6 +214,28 @@ def test_aggregation_decides_alike_on_every_path(
     assert trace(name) == _traces()["cases"][name]
 
 
+class _OwnEnergy(ThresholdPriority):
+    """A subclass with its own :meth:`energy` (the same numbers): negotiation takes the
+    member-by-member path, not the one by capacity totals."""
+
+    def energy(self, members, task, snap):
+        return super().energy(members, task, snap)
+
+
+@pytest.mark.parametrize(
+    "name", ["tp_preemption_n20", "tp_aggregation_preemption_n16", "tp_preemption_n12"]
+)
+def test_negotiation_decides_alike_on_both_paths(
+    name: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Leader-to-leader negotiation by capacity totals (load capacities) and member by member
+    make the same transfers."""
+    if version_drift() and os.environ.get("MRTA_GOLDEN_STRICT") != "1":
+        pytest.skip("decision traces are bit-exact for constraints.txt's versions")
+    monkeypatch.setitem(globals(), "make", lambda _name, **kw: _OwnEnergy(**kw))
+    assert trace(name) == _traces()["cases"][name]
+
+
 def test_traces_exercise_the_protocols() -> None:
     """The fixture is not vacuous: leader-to-leader transfers and consensus rounds happen."""
     cases = _traces()["cases"]
