@@ -160,8 +160,9 @@ class LeaderAuction(Policy):
             table = np.asarray(bids, dtype=float)
             if table.shape != (n, K):
                 raise ValueError(f"bids has shape {table.shape}; expected (n_robots, K) = {(n, K)}")
-        else:
-            free = self._free(snap)
+        free = self._free(snap)
+        rows_of = [r.index for r in free]
+        if bids is None:
             table = np.full((n, K), np.nan)
             if free:
                 rows = np.asarray(self.bid_matrix(free, snap), dtype=float)
@@ -170,8 +171,8 @@ class LeaderAuction(Policy):
                         f"{type(self).__name__}.bid_matrix returned shape {rows.shape} for "
                         f"{len(free)} robots and {K} task slots; expected {(len(free), K)}"
                     )
-                table[[r.index for r in free]] = rows
-        if not np.isfinite(table[[r.index for r in self._free(snap)]]).all():
+                table[rows_of] = rows
+        if not np.isfinite(table[rows_of]).all():
             raise ValueError("bids must be finite numbers for every free robot and task slot")
         self._bids = table
 
@@ -281,10 +282,11 @@ class LeaderAuction(Policy):
         return snap.known_tasks or self._task_dist(robot, task) <= snap.sensor_range
 
     def _auction(self, snap: Snapshot) -> None:
-        """Auction rounds. Each task's bidders are ranked once per decision (highest bid,
-        nearest, lowest index: one sort of the robots free when its group first auctions);
-        a round reads that ranking, restricted to the robots still free in the leader's
-        component, only as far as the stop and admission rules take it."""
+        """Auction rounds. A group's first bidder (highest bid, nearest, lowest index) is
+        found without sorting; a group that takes more ranks its bidders once per decision
+        (one sort of the robots free then), and a round reads that ranking, restricted to the
+        robots still free in the leader's component, only as far as the stop and admission
+        rules take it."""
         comps = np.asarray(snap.components)
         n = len(snap.robots)
         dist = self._dist
@@ -300,32 +302,52 @@ class LeaderAuction(Policy):
             free = self._free_mask(n)
             for g in open_groups:
                 task = snap.tasks[g.slot]
-                order = ranking.get(g.slot)
-                if order is None:
-                    cands = np.flatnonzero(free)
-                    col = self._bids[cands, g.slot]
-                    order = cands[np.lexsort((cands, dist[cands, g.slot], -col))]
-                    ranking[g.slot] = order
                 # announcement and bids travel only inside the leader's component
-                bidders = order[free[order] & (comps[order] == comps[g.leader])]
-                if not bidders.size:
+                eligible = free & (comps == comps[g.leader])
+                if not eligible.any():
                     continue
-                tentative = list(g.members)
-                for i in bidders.tolist():
-                    if self.satisfied(tentative, task, snap):
-                        break
-                    r = snap.robots[i]
-                    if not self.admits(tentative, r, task, snap):
+                tentative = list(g.members)  # not satisfied: open_groups says so
+                rest: list[int] | None = None  # the bidders after the first, ranked
+                i = first = self._first_bidder(eligible, g.slot)
+                taken = 0
+                while True:
+                    if taken:
+                        if self.satisfied(tentative, task, snap):
+                            break
+                        if rest is None:
+                            order = ranking.get(g.slot)
+                            if order is None:
+                                cands = np.flatnonzero(free)
+                                col = self._bids[cands, g.slot]
+                                order = cands[np.lexsort((cands, dist[cands, g.slot], -col))]
+                                ranking[g.slot] = order
+                            bidders = order[eligible[order]]
+                            assert bidders[0] == first, "the first bidder heads the ranking"
+                            rest = bidders[1:].tolist()
+                        if taken > len(rest):
+                            break
+                        i = rest[taken - 1]
+                    if not self.admits(tentative, snap.robots[i], task, snap):
                         break  # bids are sorted: a lower one would not be admitted either
                     tentative.append(i)
                     value = float(self._bids[i, g.slot])
                     offers.setdefault(i, []).append((value, task.priority, -g.slot, g))
+                    taken += 1
             if not offers:
                 return
             for robot, choices in offers.items():
                 _, _, _, g = max(choices, key=lambda c: c[:3])
                 g.members.append(robot)
                 self.group_of[robot] = g.uid
+
+    def _first_bidder(self, eligible: np.ndarray, slot: int) -> int:
+        """The best of the ``eligible`` robots for ``slot``: highest bid, then nearest, then
+        lowest index (the head of the auction's ranking, without sorting)."""
+        idx = np.flatnonzero(eligible)
+        col = self._bids[idx, slot]
+        idx = idx[col == col.max()]
+        d = self._dist[idx, slot]
+        return int(idx[d == d.min()][0])
 
     def _segregate(self, snap: Snapshot) -> None:
         """A non-leader that finds an unled task by itself leaves its group (paper 2 §3.1)."""
