@@ -59,11 +59,12 @@ def cfla_allocate(
     implementation, a task of degree 0 is still allocated when it is the best there is (the
     reference requires a degree above 0, which leaves the last task of a run unallocated)."""
     out: dict[int, int] = {}
+    memo: dict = {}  # a task whose candidates did not change keeps its coalition
     while p.free:
         todo = _unallocated(p)
         best = None
         for task in todo:
-            ecf = ecf_coalition(p, task, max_candidates=max_candidates)
+            ecf = ecf_coalition(p, task, max_candidates=max_candidates, memo=memo)
             if ecf is None:
                 continue
             coalition, finish = ecf

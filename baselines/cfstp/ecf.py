@@ -8,7 +8,7 @@ from itertools import combinations
 
 import numpy as np
 
-from baselines.cfstp.problem import CFProblem, CFTask, _finish
+from baselines.cfstp.problem import CFProblem, CFTask, CoalitionValue, _finish
 
 
 def ecf_coalition(
@@ -19,6 +19,7 @@ def ecf_coalition(
     start: float = 0.0,
     max_candidates: int | None = None,
     first: bool = False,
+    memo: dict | None = None,
 ) -> tuple[tuple[int, ...], float] | None:
     """The earliest-completion-first coalition for ``task`` (Ramchurn et al. 2010, CFLA's
     step 2): among ``agents`` (default: the free ones) that reach it before its deadline, the
@@ -31,6 +32,8 @@ def ecf_coalition(
     ``max_candidates``: search only the earliest-arriving ones (the search is exponential).
     ``first``: return any coalition that finishes on time (the look-ahead only asks whether
     one exists).
+    ``memo``: a dict that remembers searches across calls on one problem's value (the same
+    candidates, arrivals, workload and deadline give the same coalition).
 
     With a value that never falls when an agent joins (``value.monotone``, eq. 2 summed), no
     coalition finishes on time unless all the candidates together do: that is checked first."""
@@ -52,10 +55,30 @@ def ecf_coalition(
     cands = pool[order].tolist()
     if not cands:
         return None
-    absolute = dict(zip(cands, when[order].tolist(), strict=True))
+    times = when[order].tolist()
+    absolute = dict(zip(cands, times, strict=True))
     slot, work, due = task.slot, task.workload, task.deadline - p.now
-    if getattr(p.value, "monotone", False):
-        everyone = _finish(cands, [absolute[a] for a in cands], slot, work, p.value)
+    if memo is not None:
+        # the search reads nothing else: the same inputs give the same coalition
+        key = (slot, work, due, first, id(p.value), tuple(cands), tuple(times))
+        if key not in memo:
+            memo[key] = _search(cands, absolute, slot, work, due, p.value, first)
+        return memo[key]
+    return _search(cands, absolute, slot, work, due, p.value, first)
+
+
+def _search(
+    cands: list[int],
+    absolute: dict[int, float],
+    slot: int,
+    work: float,
+    due: float,
+    value: CoalitionValue,
+    first: bool,
+) -> tuple[tuple[int, ...], float] | None:
+    """The ECF search over the coalitions of ``cands`` (in order of arrival)."""
+    if getattr(value, "monotone", False):
+        everyone = _finish(cands, [absolute[a] for a in cands], slot, work, value)
         if everyone > due:
             return None
         if first:
@@ -63,7 +86,7 @@ def ecf_coalition(
     for size in range(1, len(cands) + 1):
         best: tuple[float, tuple[int, ...]] | None = None
         for coalition in combinations(cands, size):  # in order of arrival, as ``cands``
-            t = _finish(coalition, [absolute[a] for a in coalition], slot, work, p.value)
+            t = _finish(coalition, [absolute[a] for a in coalition], slot, work, value)
             if t <= due and (best is None or (t, coalition) < best):
                 best = (t, coalition)
                 if first:
