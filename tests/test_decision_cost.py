@@ -60,3 +60,40 @@ def test_the_cbaa_bound_uses_the_graphs_diameter() -> None:
         hops = shortest_path(adj & ~np.eye(n, dtype=bool), directed=False, unweighted=True)
         diameter = int(hops[np.isfinite(hops)].max())
         assert round_bound(adj, 7) == min(n, 7) * max(diameter, 1)
+
+
+def test_the_completion_walk_as_arrays_is_the_walk_step_by_step(monkeypatch) -> None:
+    """CFSTP completion times from the array walk (long coalitions) equal the step-by-step
+    walk, bit for bit: ties in arrival, agents that never arrive, zero workloads."""
+    import numpy as np
+
+    from baselines.cfstp import problem
+    from baselines.guerrero_oliver import GuerreroOliver
+
+    env = mrta_env.parallel_env("deadline", **{"robots.0.count": 150, "tasks.count": 4})
+    env.reset(seed=1)
+    value = problem.SnapshotValue(env.unwrapped.snapshot(), GuerreroOliver())
+    rng = np.random.default_rng(0)
+    checked = 0
+    for _ in range(300):
+        m = int(rng.integers(1, 150))
+        members = rng.permutation(150)[:m].tolist()
+        arrivals = np.sort(rng.integers(0, 60, size=m).astype(float))
+        if rng.random() < 0.3:
+            arrivals[int(rng.integers(0, m)) :] = np.inf
+        slot, work = int(rng.integers(0, 4)), float(rng.choice([0.0, 1.0, 7.0, 40.0, 400.0]))
+        monkeypatch.setattr(problem, "VECTOR_MIN", 10**9)
+        walk = problem._finish(members, arrivals.tolist(), slot, work, value)
+        monkeypatch.setattr(problem, "VECTOR_MIN", 0)
+        arrays = problem._finish(members, arrivals.tolist(), slot, work, value)
+        assert arrays == walk or (np.isinf(arrays) and np.isinf(walk))
+        checked += np.isfinite(walk)
+        # completion_time sorts first (ties by agent) and takes the array walk directly
+        shuffled = rng.permutation(m)
+        ms, arr = [members[j] for j in shuffled], arrivals[shuffled].tolist()
+        monkeypatch.setattr(problem, "VECTOR_MIN", 10**9)
+        walk = problem.completion_time(ms, arr, slot, work, value)
+        monkeypatch.setattr(problem, "VECTOR_MIN", 0)
+        arrays = problem.completion_time(ms, arr, slot, work, value)
+        assert arrays == walk or (np.isinf(arrays) and np.isinf(walk))
+    assert checked > 100

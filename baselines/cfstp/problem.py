@@ -73,6 +73,10 @@ def completion_time(
     m = np.asarray(members, dtype=np.int64).reshape(-1)
     a = np.asarray(arrivals, dtype=float).reshape(-1)
     order = np.lexsort((m, a))  # by arrival, ties by agent
+    if workload > 0 and m.size >= VECTOR_MIN and getattr(value, "prefix_array", None):
+        us = value.prefix_array(slot, m[order])  # type: ignore[attr-defined]
+        if us is not None:
+            return _finish_array(a[order], us, workload)
     return _finish(m[order].tolist(), a[order].tolist(), slot, workload, value)
 
 
@@ -83,6 +87,10 @@ def _finish(members: Sequence[int], arrivals: Sequence[float], slot: int, worklo
         return 0.0
     done = 0.0
     m = len(members)
+    if m >= VECTOR_MIN and getattr(value, "prefix_array", None) is not None:
+        us_array = value.prefix_array(slot, members)  # type: ignore[attr-defined]
+        if us_array is not None:
+            return _finish_array(np.asarray(arrivals, dtype=float), us_array, workload)
     prefix = getattr(value, "prefix", None)  # every prefix's value at once, if it can
     us = prefix(slot, members) if prefix is not None else None
     for pos in range(m):
@@ -100,6 +108,31 @@ def _finish(members: Sequence[int], arrivals: Sequence[float], slot: int, worklo
                 return finish
             done += u * (end - start)
     return INF
+
+
+#: members from which :func:`_finish` walks the arrivals as arrays (same numbers)
+VECTOR_MIN = 64
+
+
+def _finish_array(arrivals: np.ndarray, us: np.ndarray, workload: float) -> float:
+    """:func:`_finish`'s walk over all positions at once, the same operations: the work done
+    before each position is the running sum of the earlier positions' work (a sequential
+    ``cumsum``; positions that add nothing add 0.0), and the answer is the first position whose
+    finish comes by the next arrival."""
+    m = arrivals.size
+    finite = np.isfinite(arrivals)
+    stop = m if finite.all() else int(np.argmin(finite))  # the walk ends at the first inf
+    start = arrivals[:stop]
+    end = np.append(arrivals[1:], INF)[:stop]
+    u = np.maximum(np.asarray(us, dtype=float)[:stop], 0.0)  # u(C, v): workload per tick
+    active = (end != start) & (u > 0)
+    with np.errstate(invalid="ignore", over="ignore"):
+        work = np.where(active, u * (end - start), 0.0)
+    done = np.concatenate(([0.0], np.cumsum(work)[:-1])) if stop else work
+    with np.errstate(divide="ignore", invalid="ignore"):
+        finish = start + np.divide(workload - done, u, out=np.full(stop, INF), where=active)
+    hit = np.flatnonzero(active & (finish <= end))
+    return float(finish[hit[0]]) if hit.size else INF
 
 
 def with_allocation(p: CFProblem, allocation: Mapping[int, int]) -> CFProblem:
@@ -166,12 +199,13 @@ class SnapshotValue:
         # paper 1, eq. 2, per task slot and robot (one array operation unless a subclass
         # changes the work capacity)
         if type(capacity).work_capacity is GuerreroOliver.work_capacity:
-            table = work_capacity_table(snap.robots, snap.tasks, snap)
-            self._wc = table.T.tolist()
+            self._wc_array = work_capacity_table(snap.robots, snap.tasks, snap).T
+            self._wc = self._wc_array.tolist()
         else:
             self._wc = [
                 [capacity.work_capacity(r, t, snap) for r in snap.robots] for t in snap.tasks
             ]
+            self._wc_array = np.array(self._wc, dtype=float).reshape(len(snap.tasks), -1)
         self._d = [t.depot_distance for t in snap.tasks]
         self._term: dict[tuple[int, int], float] = {}
         #: the value never falls when an agent joins (eq. 2 summed): lets the ECF search prune
@@ -188,6 +222,13 @@ class SnapshotValue:
             return list(accumulate(col[m] for m in members))  # paper 1, eq. 2 summed
         totals = accumulate(col[m] for m in members)
         return [self._group(slot, total, n) for n, total in enumerate(totals, 1)]
+
+    def prefix_array(self, slot: int, members: Sequence[int]) -> np.ndarray | None:
+        """:meth:`prefix` as an array, for eq. 2 summed (a sequential ``cumsum``: the same
+        sums); ``None`` with an interference term (computed per size by :meth:`prefix`)."""
+        if self.kind != "none":
+            return None
+        return np.cumsum(self._wc_array[slot][np.asarray(members, dtype=np.int64)])
 
     def _group(self, slot: int, total: float, n: int) -> float:
         if self.kind == "none" or n == 0:
