@@ -252,4 +252,3 @@ def report_rows(result: dict[str, Any], quick: bool) -> list[str]:
 def report_notes(result: dict[str, Any]) -> list[str]:
     """The item's note (quick runs), if any."""
     return [f"Note: {result['note']}.", ""] if result.get("note") else []
-
