@@ -26,6 +26,7 @@ eq. 1-4), and may add leader-to-leader negotiation (paper 2 §3.2).
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Annotated, Any
@@ -37,7 +38,11 @@ from baselines.base import Flag, Integer, Policy
 from mrta_env.actions import KEEP, release, serve
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
-__all__ = ["Group", "LeaderAuction"]
+__all__ = ["Group", "LeaderAuction", "HEAP_KINDS"]
+
+#: aggregation keeps one heap of group needs per kind of waiting robot (component and known
+#: tasks) up to this many kinds; beyond, each robot compares the groups it may join
+HEAP_KINDS = 16
 
 
 @dataclass
@@ -128,6 +133,7 @@ class LeaderAuction(Policy):
         read); the stop and admission rules still use :meth:`work_capacity`."""
         snap = env.unwrapped.snapshot()
         self._sync(snap)
+        self._prepare(snap)
         if self.segregation:
             self._segregate(snap)
         self._set_bids(snap, bids)
@@ -154,8 +160,9 @@ class LeaderAuction(Policy):
             table = np.asarray(bids, dtype=float)
             if table.shape != (n, K):
                 raise ValueError(f"bids has shape {table.shape}; expected (n_robots, K) = {(n, K)}")
-        else:
-            free = self._free(snap)
+        free = self._free(snap)
+        rows_of = [r.index for r in free]
+        if bids is None:
             table = np.full((n, K), np.nan)
             if free:
                 rows = np.asarray(self.bid_matrix(free, snap), dtype=float)
@@ -164,8 +171,8 @@ class LeaderAuction(Policy):
                         f"{type(self).__name__}.bid_matrix returned shape {rows.shape} for "
                         f"{len(free)} robots and {K} task slots; expected {(len(free), K)}"
                     )
-                table[[r.index for r in free]] = rows
-        if not np.isfinite(table[[r.index for r in self._free(snap)]]).all():
+                table[rows_of] = rows
+        if not np.isfinite(table[rows_of]).all():
             raise ValueError("bids must be finite numbers for every free robot and task slot")
         self._bids = table
 
@@ -201,32 +208,69 @@ class LeaderAuction(Policy):
     def _task_dist(self, robot: RobotView, task: TaskView) -> float:
         return float(np.hypot(robot.x - task.x, robot.y - task.y))
 
+    def _prepare(self, snap: Snapshot) -> None:
+        """The tables of one decision: every robot's distance to every task slot (the same
+        numbers as :meth:`_task_dist`, one array operation) and which slots are open."""
+        rx = np.array([r.x for r in snap.robots], dtype=float)
+        ry = np.array([r.y for r in snap.robots], dtype=float)
+        tx = np.array([t.x for t in snap.tasks], dtype=float)
+        ty = np.array([t.y for t in snap.tasks], dtype=float)
+        self._dist = np.hypot(rx[:, None] - tx[None, :], ry[:, None] - ty[None, :])
+        self._openv = np.array([self._open(t) for t in snap.tasks], dtype=bool)
+
+    def _free_mask(self, n: int) -> np.ndarray:
+        mask = np.ones(n, dtype=bool)
+        if self.group_of:
+            mask[np.fromiter(self.group_of, dtype=np.int64, count=len(self.group_of))] = False
+        return mask
+
     def _elect(self, snap: Snapshot) -> None:
         """Election rounds: each free robot requests its nearest known unled task; the best
         candidate of each task becomes its leader; the others, seeing the task now assigned,
-        request their next task in the following round."""
+        request their next task in the following round.
+
+        Each round is one array operation over free robots x task slots: a robot's request is
+        the first slot of least distance among those it may lead (:meth:`_may_lead`), a
+        task's leader the first candidate by (highest bid, nearest, lowest index)."""
+        n, K = len(snap.robots), len(snap.tasks)
+        if not n or not K:
+            return
+        dist = self._dist
+        may = self._may_lead_table(snap)
         while True:
-            led = {g.slot for g in self.groups.values()}
-            requests: dict[int, list[RobotView]] = {}
-            for r in self._free(snap):
-                unled = [
-                    t for t in snap.tasks
-                    if self._open(t) and t.slot not in led and self._may_lead(r, t, snap)
-                ]  # fmt: skip
-                if unled:
-                    target = min(unled, key=lambda t: (self._task_dist(r, t), t.slot))
-                    requests.setdefault(target.slot, []).append(r)
-            if not requests:
+            free = np.flatnonzero(self._free_mask(n))
+            if not free.size:
                 return
-            for slot, cands in sorted(requests.items()):
+            unled = self._openv.copy()
+            for g in self.groups.values():
+                unled[g.slot] = False
+            ok = may[free] & unled[None, :]
+            asks = ok.any(axis=1)
+            if not asks.any():
+                return
+            free, ok = free[asks], ok[asks]
+            # the nearest unled task, ties to the lowest slot (the first minimum)
+            target = np.where(ok, dist[free], np.inf).argmin(axis=1)
+            for slot in np.unique(target).tolist():  # in slot order
                 task = snap.tasks[slot]
+                cands = free[target == slot]
                 # "it will be assigned to the 'best' robot" (paper 2 §3.1)
-                best = min(
-                    cands,
-                    key=lambda r: (-self._bid(r, task), self._task_dist(r, task), r.index),
-                )
-                self.groups[task.uid] = Group(task.uid, slot, best.index, [best.index])
-                self.group_of[best.index] = task.uid
+                col = self._bids[cands, slot]
+                best = int(cands[np.lexsort((cands, dist[cands, slot], -col))[0]])
+                self.groups[task.uid] = Group(task.uid, slot, best, [best])
+                self.group_of[best] = task.uid
+
+    def _may_lead_table(self, snap: Snapshot) -> np.ndarray:
+        """:meth:`_may_lead` for every robot and task slot, ``(n, K)`` bool."""
+        if type(self)._may_lead is not LeaderAuction._may_lead:  # a subclass's own rule
+            return np.array(
+                [[self._may_lead(r, t, snap) for t in snap.tasks] for r in snap.robots],
+                dtype=bool,
+            ).reshape(len(snap.robots), len(snap.tasks))
+        may = np.array(snap.known, dtype=bool)
+        if not snap.known_tasks:
+            may &= self._dist <= snap.sensor_range
+        return may
 
     def _may_lead(self, robot: RobotView, task: TaskView, snap: Snapshot) -> bool:
         """ "When a robot finds a new task by itself, it will try to lead it" (paper 2 §3.1):
@@ -238,7 +282,15 @@ class LeaderAuction(Policy):
         return snap.known_tasks or self._task_dist(robot, task) <= snap.sensor_range
 
     def _auction(self, snap: Snapshot) -> None:
-        comps = snap.components
+        """Auction rounds. A group's first bidder (highest bid, nearest, lowest index) is
+        found without sorting; a group that takes more ranks its bidders once per decision
+        (one sort of the robots free then), and a round reads that ranking, restricted to the
+        robots still free in the leader's component, only as far as the stop and admission
+        rules take it."""
+        comps = np.asarray(snap.components)
+        n = len(snap.robots)
+        dist = self._dist
+        ranking: dict[int, np.ndarray] = {}
         while True:
             open_groups = [
                 g for g in self.groups.values()
@@ -247,25 +299,40 @@ class LeaderAuction(Policy):
             if not open_groups:
                 return
             offers: dict[int, list[tuple[float, int, int, Group]]] = {}
-            free = self._free(snap)
+            free = self._free_mask(n)
             for g in open_groups:
                 task = snap.tasks[g.slot]
                 # announcement and bids travel only inside the leader's component
-                bidders = [r for r in free if comps[r.index] == comps[g.leader]]
-                if not bidders:
+                eligible = free & (comps == comps[g.leader])
+                if not eligible.any():
                     continue
-                bids = sorted(
-                    ((self._bid(r, task), r) for r in bidders),
-                    key=lambda br: (-br[0], self._task_dist(br[1], task), br[1].index),
-                )
-                tentative = list(g.members)
-                for value, r in bids:
-                    if self.satisfied(tentative, task, snap):
-                        break
-                    if not self.admits(tentative, r, task, snap):
+                tentative = list(g.members)  # not satisfied: open_groups says so
+                rest: list[int] | None = None  # the bidders after the first, ranked
+                i = first = self._first_bidder(eligible, g.slot)
+                taken = 0
+                while True:
+                    if taken:
+                        if self.satisfied(tentative, task, snap):
+                            break
+                        if rest is None:
+                            order = ranking.get(g.slot)
+                            if order is None:
+                                cands = np.flatnonzero(free)
+                                col = self._bids[cands, g.slot]
+                                order = cands[np.lexsort((cands, dist[cands, g.slot], -col))]
+                                ranking[g.slot] = order
+                            bidders = order[eligible[order]]
+                            assert bidders[0] == first, "the first bidder heads the ranking"
+                            rest = bidders[1:].tolist()
+                        if taken > len(rest):
+                            break
+                        i = rest[taken - 1]
+                    if not self.admits(tentative, snap.robots[i], task, snap):
                         break  # bids are sorted: a lower one would not be admitted either
-                    tentative.append(r.index)
-                    offers.setdefault(r.index, []).append((value, task.priority, -g.slot, g))
+                    tentative.append(i)
+                    value = float(self._bids[i, g.slot])
+                    offers.setdefault(i, []).append((value, task.priority, -g.slot, g))
+                    taken += 1
             if not offers:
                 return
             for robot, choices in offers.items():
@@ -273,45 +340,122 @@ class LeaderAuction(Policy):
                 g.members.append(robot)
                 self.group_of[robot] = g.uid
 
+    def _first_bidder(self, eligible: np.ndarray, slot: int) -> int:
+        """The best of the ``eligible`` robots for ``slot``: highest bid, then nearest, then
+        lowest index (the head of the auction's ranking, without sorting)."""
+        idx = np.flatnonzero(eligible)
+        col = self._bids[idx, slot]
+        idx = idx[col == col.max()]
+        d = self._dist[idx, slot]
+        return int(idx[d == d.min()][0])
+
     def _segregate(self, snap: Snapshot) -> None:
         """A non-leader that finds an unled task by itself leaves its group (paper 2 §3.1)."""
-        led = {g.slot for g in self.groups.values()}
+        led = np.zeros(len(snap.tasks), dtype=bool)
+        for g in self.groups.values():
+            led[g.slot] = True
+        # a task it knows now and did not know at the last decision, within sensor range,
+        # open and unled
+        found = (
+            np.asarray(snap.known, dtype=bool)
+            & ~np.asarray(self._known, dtype=bool)
+            & (self._dist <= snap.sensor_range)
+            & (self._openv & ~led)[None, :]
+        ).any(axis=1)
         for robot, uid in list(self.group_of.items()):
             g = self.groups.get(uid)
             if g is None or robot == g.leader:
                 continue
-            r = snap.robots[robot]
-            for t in snap.tasks:
-                new = snap.known[robot, t.slot] and not self._known[robot, t.slot]
-                near = self._task_dist(r, t) <= snap.sensor_range
-                if new and near and self._open(t) and t.slot not in led:
-                    self._leave(robot)
-                    break
+            if found[robot]:
+                self._leave(robot)
 
     def _aggregate(self, snap: Snapshot) -> None:
         """A robot with no task for ``aggregation_wait`` ticks joins a group (paper 2 §3.1):
         it offers itself to the leaders of its component; the one whose group is furthest
-        from its stop rule takes it."""
-        comps = snap.components
-        for r in self._free(snap):
-            since = self._free_since.get(r.index, snap.tick)
-            if snap.tick - since < self.aggregation_wait:
+        from its stop rule takes it (highest :meth:`need`, ties: lowest slot), robots in index
+        order.
+
+        A group's need is computed again only when it gains a robot (every group's, if
+        :meth:`_need_is_local` says a need depends on the other groups too); robots that may
+        join the same groups (same component, same known tasks) share a heap of the groups'
+        needs, so a robot's choice costs a heap operation, not a pass over the groups."""
+        groups = list(self.groups.values())
+        if not groups:
+            return
+        waiting = np.array(
+            [
+                r.index
+                for r in self._free(snap)
+                if snap.tick - self._free_since.get(r.index, snap.tick) >= self.aggregation_wait
+            ],
+            dtype=np.int64,
+        )
+        if not waiting.size:
+            return
+        comps = np.asarray(snap.components)
+        slots = np.array([g.slot for g in groups])
+        lead_comp = comps[[g.leader for g in groups]]
+        # which groups each waiting robot may join: its component's, of tasks it knows
+        may = (comps[waiting][:, None] == lead_comp[None, :]) & np.asarray(snap.known)[waiting][
+            :, slots
+        ]
+        if (may == may[:1]).all():  # one kind (one component, tasks known to all)
+            kinds, kind_of = may[:1], np.zeros(len(waiting), dtype=np.int64)
+        else:
+            kinds, kind_of = np.unique(may, axis=0, return_inverse=True)
+            kind_of = kind_of.reshape(-1)
+        local = self._need_is_local()
+        needs: dict[int, float] = {}  # group position -> its need now
+
+        def need(j: int) -> float:
+            if j not in needs:
+                g = groups[j]
+                needs[j] = self.need(g.members, snap.tasks[g.slot], snap)
+            return needs[j]
+
+        # per kind of robot, a heap of (-need, slot, group position, version): the top entry
+        # whose version is the group's current one is the group a robot joins
+        heaps: dict[int, list[tuple[float, int, int, int]]] = {}
+        version = [0] * len(groups)
+        use_heaps = local and len(kinds) <= HEAP_KINDS
+        for w, r in enumerate(waiting.tolist()):
+            kind = int(kind_of[w])
+            options = np.flatnonzero(kinds[kind]).tolist()
+            if not options:
                 continue
-            leaders = [
-                g for g in self.groups.values()
-                if comps[g.leader] == comps[r.index] and snap.known[r.index, g.slot]
-            ]  # fmt: skip
-            if not leaders:
-                continue
-            g = max(
-                leaders, key=lambda g: (self.need(g.members, snap.tasks[g.slot], snap), -g.slot)
-            )
-            g.members.append(r.index)
-            self.group_of[r.index] = g.uid
+            if use_heaps:
+                heap = heaps.get(kind)
+                if heap is None:
+                    heap = [(-need(j), int(slots[j]), j, version[j]) for j in options]
+                    heapq.heapify(heap)
+                    heaps[kind] = heap
+                while heap[0][3] != version[heap[0][2]]:
+                    heapq.heappop(heap)  # an entry made before its group last changed
+                best = heap[0][2]
+            else:
+                best = max(options, key=lambda j: (need(j), -int(slots[j])))
+            g = groups[best]
+            g.members.append(r)
+            self.group_of[r] = g.uid
+            if local:
+                needs.pop(best, None)
+            else:
+                needs.clear()
+            if use_heaps:
+                version[best] += 1
+                entry = (-need(best), int(slots[best]), best, version[best])
+                for k, other in heaps.items():
+                    if kinds[k][best]:
+                        heapq.heappush(other, entry)
 
     def need(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         """How much a group still needs robots (for aggregation); default: work per member."""
         return task.remaining / max(1, len(members))
+
+    def _need_is_local(self) -> bool:
+        """Whether a group's :meth:`need` depends only on its own members and task (so that
+        aggregation recomputes only the need of the group that gained a robot)."""
+        return type(self).need is LeaderAuction.need
 
     def _actions(self, env: Any, snap: Snapshot) -> dict[str, int]:
         K = len(snap.tasks)

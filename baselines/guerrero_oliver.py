@@ -42,9 +42,11 @@ utility of paper 1's framework (its future work).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Annotated, Literal
 
+import numpy as np
 from pydantic import Field
 
 from baselines.base import Number, Text, register
@@ -61,7 +63,7 @@ from mrta_env.config import shipped_file
 from mrta_env.papers import work_capacity
 from mrta_env.snapshot import RobotView, Snapshot, TaskView
 
-__all__ = ["GuerreroOliver", "work_capacity", "DEFAULT_MODEL_PATH"]
+__all__ = ["GuerreroOliver", "work_capacity", "work_capacity_table", "DEFAULT_MODEL_PATH"]
 
 DEFAULT_MODEL_PATH = shipped_file("models", "interference_default")
 #: an explicit interference coefficient (per 1000 ticks for I(N), dimensionless in eq. 7):
@@ -72,6 +74,28 @@ OptionalCoefficient = Annotated[
     Coefficient | None,
     Field(description=f"a number -{EXP_BOUND:g} .. {EXP_BOUND:g}, or null (from the model)"),
 ]
+
+
+def work_capacity_table(
+    robots: Sequence[RobotView], tasks: Sequence[TaskView], snap: Snapshot
+) -> np.ndarray:
+    """Paper 1, eq. 2 for every robot of ``robots`` and task of ``tasks``, ``(len(robots),
+    len(tasks))``: ``C V / (2 (C V + d))`` with ``d`` = :meth:`Snapshot.driven_distance`,
+    computed with the same operations in the same order as :func:`work_capacity`, so each
+    entry is the number it gives for that pair."""
+    radius = np.array([r.radius for r in robots], dtype=float)[:, None]
+    cv = (
+        np.array([r.load_capacity for r in robots], dtype=float)
+        * np.array([r.speed for r in robots], dtype=float)
+    )[:, None]
+    depot_distance = np.array([t.depot_distance for t in tasks], dtype=float)[None, :]
+    size = np.array([t.size for t in tasks], dtype=float)[None, :]
+    # mrta_env.geometry.driven_distance, term for term
+    stop_depot = snap.depot_radius + radius + snap.reach
+    stop_object = size + radius + snap.reach
+    d = depot_distance - stop_depot - stop_object
+    d = np.where(d > 0.0, d, 0.0)
+    return cv / (2.0 * (cv + d))  # paper 1, eq. 2
 
 
 @register("guerrero_oliver")
@@ -144,6 +168,48 @@ class GuerreroOliver(LeaderAuction):
         :meth:`LeaderAuction.bid`."""
         return work_capacity(robot.load_capacity, robot.speed, snap.driven_distance(robot, task))
 
+    def bid_matrix(self, robots: Sequence[RobotView], snap: Snapshot) -> np.ndarray:
+        """Every bid at once: paper 1, eq. 2 over robots x task slots in one array operation,
+        the same numbers :meth:`work_capacity` gives pair by pair (a subclass that changes
+        :meth:`bid` or :meth:`work_capacity` is asked pair by pair)."""
+        cls = type(self)
+        if (
+            cls.bid is not LeaderAuction.bid
+            or cls.work_capacity is not GuerreroOliver.work_capacity
+        ):
+            return super().bid_matrix(robots, snap)
+        return self._capacities(snap)[[r.index for r in robots]]
+
+    def _capacities(self, snap: Snapshot) -> np.ndarray:
+        """Paper 1, eq. 2 of every robot for every task slot of ``snap`` (computed once per
+        snapshot: a snapshot never changes)."""
+        cached = getattr(self, "_capacity_table", None)
+        if cached is None or cached[0] is not snap:
+            cached = (snap, work_capacity_table(snap.robots, snap.tasks, snap))
+            self._capacity_table = cached
+        return cached[1]
+
+    def _term(self, kind: str, n: int, d: float) -> float:
+        """The interference model's I(N) (``"interference"``), marginal I(N) - I(N-1)
+        (``"marginal"``) or eq. 7 factor (``"exponential"``) at ``n`` robots and distance
+        ``d``, remembered (the model is immutable)."""
+        owner, cache = self.__dict__.get("_terms", (None, {}))
+        if owner is not self.model or len(cache) > 100_000:
+            owner, cache = self.model, {}  # a model set since, or a full cache: start again
+            self._terms = (owner, cache)
+        key = (kind, n, d)
+        value = cache.get(key)
+        if value is None:
+            assert self.model is not None
+            if kind == "interference":
+                value = self.model.interference(n, d)
+            elif kind == "marginal":
+                value = self.model.marginal_interference(n, d)
+            else:
+                value = self.model.exponential_factor(n, d)
+            cache[key] = value
+        return value
+
     def group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         """groupCapacity of ``members`` for ``task`` (paper 1, eq. 3 / eq. 7), times the
         inter-group factor with ``intergroup``."""
@@ -152,12 +218,16 @@ class GuerreroOliver(LeaderAuction):
 
     def _group_capacity(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         d = task.depot_distance
-        total = sum(self.work_capacity(snap.robots[m], task, snap) for m in members)
+        if type(self).work_capacity is GuerreroOliver.work_capacity:
+            # the same eq. 2 numbers, summed in the same order
+            total = sum(self._capacities(snap)[members, task.slot].tolist())
+        else:
+            total = sum(self.work_capacity(snap.robots[m], task, snap) for m in members)
         n = len(members)
         if self.interference == "polynomial":
-            return total - self.model.interference(n, d)  # eq. 3-4
+            return total - self._term("interference", n, d)  # eq. 3-4
         if self.interference == "exponential":
-            return total * self.model.exponential_factor(n, d)  # eq. 7
+            return total * self._term("exponential", n, d)  # eq. 7
         return total
 
     # ------------------------------------------------------------------ inter-group utility
@@ -176,11 +246,13 @@ class GuerreroOliver(LeaderAuction):
         # paper 1, eq. 1: DL_g = taskWorkLoad / groupCapacity <= DL
         if task.deadline is None:
             return False
-        cap = self.group_capacity(members, task, snap)
         dl = task.deadline
         if self.deadline_mode == "remaining":
             dl -= snap.tick - task.appear
-        return cap > 0 and dl > 0 and task.remaining / cap <= dl
+        if dl <= 0:
+            return False  # no group meets it: the group capacity is not needed
+        cap = self.group_capacity(members, task, snap)
+        return cap > 0 and task.remaining / cap <= dl
 
     def admits(self, members: list[int], robot: RobotView, task: TaskView, snap: Snapshot) -> bool:
         if self.interference == "none":
@@ -188,8 +260,8 @@ class GuerreroOliver(LeaderAuction):
         n = len(members) + 1
         if self.interference == "polynomial":
             # paper 1, eq. 5 with eq. 4: workCapacity_N - (α (2N - 1) + β) > 0
-            marginal = self.work_capacity(robot, task, snap) - self.model.marginal_interference(
-                n, task.depot_distance
+            marginal = self.work_capacity(robot, task, snap) - self._term(
+                "marginal", n, task.depot_distance
             )
         else:  # paper 1, eq. 5 with eq. 7: groupCapacity(N) - groupCapacity(N - 1) > 0
             marginal = self.group_capacity(members + [robot.index], task, snap) - (
@@ -200,3 +272,13 @@ class GuerreroOliver(LeaderAuction):
     def need(self, members: list[int], task: TaskView, snap: Snapshot) -> float:
         cap = self.group_capacity(members, task, snap)
         return task.remaining / cap if cap > 0 else float("inf")
+
+    def _need_is_local(self) -> bool:
+        # the inter-group factor reads the other groups' sizes
+        cls = type(self)
+        return (
+            self.intergroup is None
+            and cls.need is GuerreroOliver.need
+            and cls.group_capacity is GuerreroOliver.group_capacity
+            and cls._group_capacity is GuerreroOliver._group_capacity
+        )

@@ -21,6 +21,9 @@ Three figures, described in ``docs/benchmarks.md``:
    objects, at a reset and per respawn (:mod:`mrta.bench.spawn`).
 7. **The vector env**: copy-steps/s of ``mrta_env.vector_env(E=8)``, sync and async, against 8
    single envs stepped in a loop, with the same random valid actions (:mod:`mrta.bench.vector`).
+8. **Decision cost**, ``policy.act(env)``, of the coalition, CFSTP and consensus policies at
+   500 / 1000 / 2000 / 5000 robots and 30 / 300 objects, with its growth against n log n
+   (:mod:`mrta.bench.decisions`).
 
 >>> from mrta.bench import run_benchmarks, format_report
 >>> print(format_report(run_benchmarks(quick=True)))  # doctest: +SKIP
@@ -46,7 +49,7 @@ from collections.abc import Sequence
 from types import ModuleType
 from typing import Any
 
-from mrta.bench import api, assignment, spawn, training, vector, workload, world
+from mrta.bench import api, assignment, decisions, spawn, training, vector, workload, world
 from mrta.bench.api import API_TARGET, MPE_MODULES, _measure_api, _simple_spread, bench_api
 from mrta.bench.assignment import AUCTION_N, AUCTION_TARGET, bench_assignment
 from mrta.bench.common import machine_info
@@ -107,7 +110,16 @@ __all__ = [
 ]
 
 #: the bench items, in the order they run and are reported
-ITEMS: tuple[ModuleType, ...] = (world, api, workload, assignment, training, spawn, vector)
+ITEMS: tuple[ModuleType, ...] = (
+    world,
+    api,
+    workload,
+    assignment,
+    training,
+    spawn,
+    vector,
+    decisions,
+)
 #: how the report names each item
 ITEM_NAMES: dict[str, str] = {item.KEY: item.TITLE for item in ITEMS}
 
