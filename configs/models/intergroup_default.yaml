@@ -6,9 +6,9 @@ features:
 - robots_aligned
 - robots_own_near
 coefficients:
-- 0.30303215915812665
-- -0.27900656083396114
-- -0.4644618743532023
+- 0.3286175117638219
+- -0.25535210686308185
+- -0.539357573399444
 floor: 0.1
 ceiling: 1.0
 source:
@@ -32,69 +32,69 @@ source:
   - 0
   - 1
   ticks: 10000
-  command: mrta fit-intergroup --out configs/models/intergroup_default.yaml --seeds
-    0-1 --ticks 10000 --workers 2 --eval-seeds 100-105 --deadlines 900,1200 --report
-    runs/intergroup/REPORT.md
-  date: '2026-12-14'
+  command: mrta fit-intergroup --out /work/scratch/intergroup/intergroup_default.yaml
+    --seeds 0-1 --ticks 10000 --workers 1 --eval-seeds 100-105 --deadlines 900,1200
+    --report /work/scratch/intergroup/REPORT.md
+  date: '2026-12-18'
   fit:
-    rows: 735
-    rmse: 0.0451735249526368
-    r2: 0.3383499760538642
+    rows: 638
+    rmse: 0.04004856715833093
+    r2: 0.3462986366235328
   mean_factor:
   - config: 2+2+2
     distance: 150.0
-    factor: 0.9554230523821273
+    factor: 0.9290494767393571
   - config: 2+2+2
     distance: 250.0
-    factor: 0.9506407133390822
+    factor: 0.9717516657394287
   - config: 2+2+2
     distance: 350.0
-    factor: 0.9741289638312295
+    factor: 0.9692144468524385
   - config: 2+2+2+2
     distance: 150.0
-    factor: 0.9188133466330825
+    factor: 0.91231177051762
   - config: 2+2+2+2
     distance: 250.0
-    factor: 0.937167510960454
+    factor: 0.9461418478939074
   - config: 2+2+2+2
     distance: 350.0
-    factor: 0.9668445440824496
+    factor: 0.9725268065409902
   - config: 2+4
     distance: 150.0
-    factor: 0.9669446808302183
+    factor: 0.9678013606424494
   - config: 2+4
     distance: 250.0
-    factor: 0.975751873405038
+    factor: 0.9898339099888724
   - config: 2+4
     distance: 350.0
-    factor: 0.974953157004333
+    factor: 0.9929039567675406
   - config: 3+3
     distance: 150.0
-    factor: 0.9757882770278729
+    factor: 0.9804441930243171
   - config: 3+3
     distance: 250.0
-    factor: 0.9699315601189797
+    factor: 0.9877352277238022
   - config: 3+3
     distance: 350.0
-    factor: 0.9901294510262503
+    factor: 0.9869733851663223
   - config: 3+3+3
     distance: 150.0
-    factor: 0.9141499081233803
+    factor: 0.9502210064780603
   - config: 3+3+3
     distance: 250.0
-    factor: 0.9452942081846541
+    factor: 0.958961538370809
   - config: 3+3+3
     distance: 350.0
-    factor: 0.9655094449217348
+    factor: 0.9721134312464876
   - config: 5+3
     distance: 150.0
-    factor: 0.9709329351029103
+    factor: 0.9596570082724968
   - config: 5+3
     distance: 250.0
-    factor: 0.9451505090316824
+    factor: 0.9736430088312116
   - config: 5+3
     distance: 350.0
-    factor: 0.9662126687366906
+    factor: 0.9762834453516359
   evaluation:
   - deadline: 900
     seeds:
@@ -105,20 +105,20 @@ source:
     - 104
     - 105
     without:
-      mean: 0.4601859070852712
-      ci95: 0.0321281551250041
+      mean: 0.5338940268861236
+      ci95: 0.05258764165587959
     with:
-      mean: 0.6250565286674351
-      ci95: 0.05439046655657216
+      mean: 0.7158013213685205
+      ci95: 0.03593653926418396
     difference:
-      mean: 0.1648706215821639
-      ci95: 0.057443078891036746
+      mean: 0.18190729448239704
+      ci95: 0.04764236783362308
     tasks_finished:
-      without: 113.33333333333333
-      with: 118.0
+      without: 107.33333333333333
+      with: 110.83333333333333
     mean_coalition:
-      without: 2.898336886849675
-      with: 3.1045696892970285
+      without: 2.8678715210835684
+      with: 3.103587963198582
   - deadline: 1200
     seeds:
     - 100
@@ -128,17 +128,17 @@ source:
     - 104
     - 105
     without:
-      mean: 0.7748697483649263
-      ci95: 0.05683248718082229
+      mean: 0.8336026651183026
+      ci95: 0.04137266456075768
     with:
-      mean: 0.8865407812609578
-      ci95: 0.014991228709812955
+      mean: 0.9003993561659732
+      ci95: 0.04241600517444114
     difference:
-      mean: 0.11167103289603171
-      ci95: 0.07064298843518033
+      mean: 0.06679669104767055
+      ci95: 0.047379010878721484
     tasks_finished:
-      without: 94.33333333333333
-      with: 98.5
+      without: 89.0
+      with: 92.33333333333333
     mean_coalition:
-      without: 2.170885672222903
-      with: 2.3024647590995158
+      without: 2.1337785206269566
+      with: 2.243403183885898

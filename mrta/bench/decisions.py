@@ -1,4 +1,4 @@
-"""Item 7: the cost of one decision, ``policy.act(env)``, at 500 to 5000 robots.
+"""Item 8: the cost of one decision, ``policy.act(env)``, at 500 to 5000 robots.
 
 The scale scenario is the ``deadline`` preset with a 3000 x 2000 arena, the depot in the
 middle, objects spawned uniformly (the preset's band of 138-200 du around the depot holds too
