@@ -41,6 +41,7 @@ def run_episode(
     render_mode: str | None = None,
     max_cycles: int | None = None,
     on_step: Callable[[Any], None] | None = None,
+    diagnosis: bool = False,
 ) -> dict[str, float]:
     """Play one whole episode and return ``env.unwrapped.metrics()`` (floats, NaN = undefined).
 
@@ -57,8 +58,13 @@ def run_episode(
         The episode seed (``env.reset(seed=seed)`` fixes the whole episode).
     on_step
         Called with the env after the reset and after every step (progress bars, frames).
+    diagnosis
+        Also count the policy's serve decisions per task slot and the largest coalition,
+        added as the columns of :func:`baselines.diagnosis.diagnosis_columns` (counted here,
+        beside the env, whose metrics stay as they are).
     """
     from baselines.base import make, parse_policy_spec
+    from baselines.diagnosis import DecisionCounter
 
     if isinstance(policy, str):
         name, params = parse_policy_spec(policy)
@@ -77,13 +83,20 @@ def run_episode(
     try:
         env.reset(seed=int(seed))
         policy.reset(env)
+        counter = DecisionCounter(env.unwrapped.K) if diagnosis else None
         if on_step is not None:
             on_step(env)
         while env.agents:
-            env.step(policy.act(env))
+            actions = policy.act(env)
+            if counter is None:
+                env.step(actions)
+            else:
+                counter.before_step(env, actions)
+                counter.after_step(env.step(actions)[4])
             if on_step is not None:
                 on_step(env)
-        return {k: float(v) for k, v in env.unwrapped.metrics().items()}
+        metrics = {k: float(v) for k, v in env.unwrapped.metrics().items()}
+        return metrics if counter is None else {**metrics, **counter.metrics(env)}
     finally:
         if own:
             env.close()

@@ -31,7 +31,8 @@ def run_episode(
     files: Mapping[str, str | None] | None = None,
     collect: Callable[[Any], dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
-    """Run one whole episode and return ``env.unwrapped.metrics()`` (floats, NaN = undefined).
+    """Run one whole episode and return ``env.unwrapped.metrics()`` (floats, NaN = undefined)
+    and the policy's decision counts (:mod:`baselines.diagnosis`).
 
     ``scenario`` is a preset name, a YAML path or a mapping (a resolved scenario);
     ``overrides`` dotted keys applied in order (the grid point); ``files`` the policy's model
@@ -46,7 +47,7 @@ def run_episode(
     policy = baselines.make(policy_name, **dict(params or {}))
     env = mrta_env.parallel_env(scenario, **dict(overrides or {}))
     try:
-        metrics: dict[str, Any] = play(env, policy, seed)
+        metrics: dict[str, Any] = play(env, policy, seed, diagnosis=True)
         extra = collect(env) if collect is not None else {}
     finally:
         env.close()

@@ -14,7 +14,9 @@ them on a local process pool or as Ray tasks (:mod:`mrta.backends`), and writes 
     ``model_sha256`` (the hash of the files the row's policy read: its model or tuned file's
     SHA-256, :func:`mrta.provenance.model_digest`; empty when it read none), one
     column per grid key (its dotted name), ``seed``, then every metric of
-    ``env.unwrapped.metrics()``. A parameter whose name is taken by another column
+    ``env.unwrapped.metrics()`` and the policy's decision counts (``serve_decisions``,
+    ``serve_share_0`` .. ``serve_share_{K-1}``, ``max_coalition``:
+    :mod:`baselines.diagnosis`). A parameter whose name is taken by another column
     (``random``'s ``seed``, say) is called ``policy.<name>``. Cells as :mod:`mrta.cells`
     writes them; read the file back with :func:`load_results`. Crash-safe: a run killed at any
     moment, even by SIGKILL, loses at most the episodes in flight and never leaves a duplicate
@@ -24,9 +26,10 @@ them on a local process pool or as Ray tasks (:mod:`mrta.backends`), and writes 
     results.csv, appended and resumed with it (:mod:`mrta.task_records`).
 ``summary.md``
     Mean ± 95% confidence half-width (Student t over seeds) of the main metrics per grid point
-    and policy, and each policy's paired differences seed by seed against the reference policy
-    (the experiment's ``reference``, else the first listed) beside the unpaired half-width
-    (:func:`mrta.summary.summarize`), written atomically.
+    and policy, each policy's paired differences seed by seed against the reference policy
+    (the experiment's ``reference``, else the first listed) beside the unpaired half-width,
+    and a diagnosis table (serve shares per slot, coalitions, objects finished, on time,
+    missed, trapped ticks: :func:`mrta.summary.diagnosis_table`), written atomically.
 ``figures/*.png``
     The analogues of the papers' figures that the experiment's columns allow
     (:func:`mrta.figures.make_figures`).
@@ -49,7 +52,10 @@ is written and before any episode runs, when the folder's results are not this e
 metric is) or were run under another scenario, ``set`` or resolved scenario, an input that
 differs in any role (:mod:`mrta.provenance`) or a row whose ``model_sha256`` is not this run's,
 or their records were deleted or edited, or an earlier version wrote them. Without ``resume``
-an existing, non-empty ``results.csv`` is an error and nothing is touched.
+an existing, non-empty ``results.csv`` is an error and nothing is touched. A ``results.csv``
+written before the decision-count columns (:mod:`baselines.diagnosis`) existed, with every
+other column this run's, is resumed in its own layout, with a warning: the new rows leave the
+counts out too, and summary.md's diagnosis table shows no serve shares.
 
 >>> from mrta.compare import compare
 >>> df = compare("deadline_auction", "runs/deadline", workers=4)  # doctest: +SKIP
@@ -57,6 +63,7 @@ an existing, non-empty ``results.csv`` is an error and nothing is touched.
 
 from __future__ import annotations
 
+import csv
 import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -65,6 +72,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from baselines.diagnosis import (
+    DECISIONS_COLUMN,
+    MAX_COALITION_COLUMN,
+    SHARE_PREFIX,
+    diagnosis_columns,
+)
 from mrta.backends import BACKENDS, run_episode
 from mrta.cells import plain
 from mrta.errors import CompareError
@@ -147,7 +160,7 @@ def _metric_names(scenario: ScenarioConfig, exp: ExperimentConfig) -> list[str]:
     env = mrta_env.parallel_env(scenario, **exp.grid_points()[0])
     try:
         env.reset(seed=int(exp.seeds[0]))
-        return list(env.unwrapped.metrics())
+        return list(env.unwrapped.metrics()) + diagnosis_columns(env.unwrapped.K)
     finally:
         env.close()
 
@@ -312,8 +325,9 @@ def _resumed_rows(out: Path, plan: Plan) -> dict[str, list[str]]:
     """The rows of the earlier run that are episodes of this one, by key, once the folder's
     records and every row are known to be this experiment's (a file that is not stays
     untouched); then the torn last line is cut and the records are written back."""
-    results, sweep = out / RESULTS_FILE, plan.sweep
     record = check_resume(out, plan.exp, plan.record)
+    _older_layout(out, plan)
+    results, sweep = out / RESULTS_FILE, plan.sweep
     existing = read_rows(results, sweep.header, plan.exp.name, numeric=sweep.metric_names)
     wanted = {e.key for e in sweep.episodes}
     done: dict[str, list[str]] = {}
@@ -356,6 +370,32 @@ def _resumed_rows(out: Path, plan: Plan) -> dict[str, list[str]]:
     return done
 
 
+def _older_layout(out: Path, plan: Plan) -> None:
+    """Resume a results.csv written before the decision-count columns in its own layout: when
+    its header is this run's without them, ``plan.sweep`` drops them (with a warning)."""
+    results = out / RESULTS_FILE
+    with open(results, "rb") as f:
+        first = f.readline().decode("utf-8", errors="replace").rstrip("\r\n")
+    found = next(iter(csv.reader([first])), [])
+    counts = [c for c in plan.sweep.metric_names if _is_count_column(c)]
+    if not counts or found == plan.sweep.header:
+        return
+    if found == [c for c in plan.sweep.header if c not in counts]:
+        warnings.warn(
+            f"{results} predates the decision-count columns ({', '.join(counts)}); it is "
+            "resumed without them, so summary.md shows no serve shares. Run into a new output "
+            "folder (--out) to have them.",
+            stacklevel=5,
+        )
+        plan.sweep = plan.sweep.with_metrics(
+            [c for c in plan.sweep.metric_names if c not in counts]
+        )
+
+
+def _is_count_column(name: str) -> bool:
+    return name in (DECISIONS_COLUMN, MAX_COALITION_COLUMN) or name.startswith(SHARE_PREFIX)
+
+
 def _run_missing(
     plan: Plan,
     done: dict[str, list[str]],
@@ -382,6 +422,8 @@ def _run_missing(
     appender = Appender(out / RESULTS_FILE)
 
     def on_result(ep: Episode, metrics: dict[str, float]) -> None:
+        # an older results.csv resumed without the decision counts (_older_layout)
+        metrics = {k: v for k, v in metrics.items() if k in metric_set or not _is_count_column(k)}
         if set(metrics) != metric_set:
             raise CompareError(
                 f"episode {ep.key} returned metrics {sorted(metrics)}, not the header's "

@@ -54,9 +54,12 @@ KILLABLE = {
 
 
 def metric_names(scenario: str, overrides: dict) -> list[str]:
+    """The env's metrics, then the policy's decision counts (baselines.diagnosis)."""
+    from baselines.diagnosis import diagnosis_columns
+
     env = mrta_env.parallel_env(scenario, **overrides)
     env.reset(seed=0)
-    return list(env.unwrapped.metrics())
+    return list(env.unwrapped.metrics()) + diagnosis_columns(env.unwrapped.K)
 
 
 def read_rows(path: Path) -> tuple[list[str], list[dict[str, str]]]:
@@ -164,10 +167,15 @@ def test_small_experiment_end_to_end(small_run):
     ):
         assert text in summary, text
     main, paired = summary.split("## Paired differences against `guerrero_oliver`")
+    paired, diagnosis = paired.split("## Diagnosis")
     table = [ln for ln in main.splitlines() if ln.startswith("| 1") or ln.startswith("| 4")]
     assert len(table) == 4  # 2 grid points x 2 policies
     rows = [ln for ln in paired.splitlines() if ln.startswith("| 1") or ln.startswith("| 4")]
     assert [r.split(" | ")[1:3] for r in rows] == [["random", "2"], ["random", "2"]]
+    rows = [ln for ln in diagnosis.splitlines() if ln.startswith("| 1") or ln.startswith("| 4")]
+    assert [r.split(" | ")[1:3] for r in rows] == [
+        [p, "2"] for _ in (150, 400) for p in ("guerrero_oliver", "random")
+    ]
     assert summary == summarize(df, load_experiment(SMALL))
 
     assert df[[c for c in df.columns if c.startswith("lateness_")]].to_numpy().sum() > 0

@@ -31,6 +31,7 @@ MODULES = [
     "mrta_env.vector_env",
     "mrta_env.versions",
     "baselines.diversity",
+    "baselines.diagnosis",
     "baselines.rollout",
     "learning.curves",
     "learning.modes",

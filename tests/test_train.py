@@ -244,6 +244,11 @@ def test_mrta_train_end_to_end(tiny, tmp_path, entry_points):
     rows = (out / "eval" / "results.csv").read_text().splitlines()
     assert len(rows) == 1 + 2 * (1 + len(names))
     assert "learned" in res.output
+    # the evaluation report, printed, ends with the diagnosis table of every policy
+    diagnosis = res.output.split("## Diagnosis", 1)[1]
+    assert "| policy | n | serve decisions | share 0 |" in diagnosis
+    for name in ["learned", *names]:
+        assert f"| {name} |" in diagnosis, name
 
 
 @pytest.mark.parametrize(
