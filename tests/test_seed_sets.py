@@ -44,6 +44,7 @@ def test_every_seed_belongs_to_at_most_one_set():
         ("configs/experiments/paired.yaml", "audit"),
         ("learning/models/evaluation.yaml", "legacy"),
         ("learning/models/generalisation.yaml", "legacy"),
+        ("learning/models/diagnosis.yaml", "selection"),
         ("configs/experiments/deadline_auction.yaml", "training"),
     ],
 )
