@@ -88,16 +88,17 @@ class DecisionCounter:
 
     def before_step(self, env: Any, actions: Mapping[str, Any]) -> None:
         """Note the serve actions in ``actions`` given to robots that have no task now."""
-        raw = env.unwrapped
-        robots = raw.snapshot().robots
-        index = raw.agent_index
-        pending = []
+        serves = []
         for agent, action in actions.items():
             a = _as_int(action)
             slot = slot_of(a, self.K) if a is not None else None
-            if slot is not None and robots[index[agent]].assignment is None:
-                pending.append((agent, slot))
-        self._pending = pending
+            if slot is not None:
+                serves.append((agent, slot))
+        self._pending = []
+        if serves:  # the snapshot only when there is a serve to look at (most steps keep)
+            raw = env.unwrapped
+            robots, index = raw.snapshot().robots, raw.agent_index
+            self._pending = [(a, k) for a, k in serves if robots[index[a]].assignment is None]
 
     def after_step(self, infos: Mapping[str, Mapping[str, Any]]) -> None:
         """Count the noted serves the env accepted (not flagged ``invalid_action``)."""
