@@ -16,6 +16,9 @@ The two built-in modes:
 * ``bid``: each robot bids for every task slot in paper 1's auction
   (:class:`learning.bid_env.BidEnv`); ``ppo``.
 
+Both also train with ``mappo`` and ``ippo`` on the torchrl backend
+(:mod:`learning.torchrl_backend`, ``mrta train --backend torchrl``).
+
 A new mode is one module (its env and its two ``learned`` hooks) and one
 :func:`register_mode` call; a new algorithm one :func:`register_algorithm` call.
 
@@ -48,7 +51,9 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Algorithm:
-    """An SB3 algorithm a mode trains with."""
+    """An algorithm a mode trains with: SB3's (``backend="sb3"``), or the torchrl backend's
+    (:mod:`learning.torchrl_backend`; its ``sb3_class`` refuses, its ``policy_class`` is the
+    network the ``learned`` policy plays)."""
 
     name: str
     #: the SB3 algorithm class (imported when called: torch stays unloaded until needed)
@@ -59,6 +64,8 @@ class Algorithm:
     masked: bool = False
     #: the ``rollout_buffer_class`` SB3 sets for it (None: SB3's default for the algorithm)
     rollout_buffer_class: Callable[[], Any] | None = None
+    #: the training backend that trains it (``mrta train --backend``): ``sb3`` or ``torchrl``
+    backend: str = "sb3"
 
 
 @dataclass(frozen=True)
@@ -320,13 +327,29 @@ def _mlp() -> Any:
     return ActorCriticPolicy
 
 
+def _torchrl_only() -> Any:
+    raise ValueError("this algorithm trains on the torchrl backend (mrta train --backend torchrl)")
+
+
+def _torchrl_actor() -> Any:
+    from learning.torchrl_backend.nets import ActorPolicy
+
+    return ActorPolicy
+
+
 register_algorithm(Algorithm("ppo", _ppo, _mlp))
 register_algorithm(Algorithm("maskable_ppo", _maskable_ppo, _masked_mlp, masked=True))
+# the torchrl backend's (learning.torchrl_backend): a shared actor, masked in task mode, with a
+# centralised critic on env.state() (mappo) or one on each robot's observation (ippo)
+for _name in ("mappo", "ippo"):
+    register_algorithm(Algorithm(_name, _torchrl_only, _torchrl_actor, masked=True,
+                                 backend="torchrl"))  # fmt: skip
 register_mode(
     LearnedMode(
         "bid", "bid in paper 1's auction", _bid_env, _bid_sizes,
         lambda size, actions: (_box(size), _box(actions, -1.0, 1.0)), _bid_act,
-        algos=("ppo",), default_algo="ppo", reset=_bid_reset, random_actions=_bid_random,
+        algos=("ppo", "mappo", "ippo"), default_algo="ppo", reset=_bid_reset,
+        random_actions=_bid_random,
         takes_auction=True, check_auction=_check_auction,
     )
 )  # fmt: skip
@@ -334,7 +357,8 @@ register_mode(
     LearnedMode(
         "task", "choose a task per robot", _task_env, _task_sizes,
         lambda size, actions: (_box(size), _discrete(actions)), _task_act,
-        algos=("maskable_ppo", "ppo"), default_algo="maskable_ppo", random_actions=_task_random,
+        algos=("maskable_ppo", "ppo", "mappo", "ippo"), default_algo="maskable_ppo",
+        random_actions=_task_random,
         imitation=True,
     )
 )  # fmt: skip

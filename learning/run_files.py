@@ -159,6 +159,8 @@ class ModelMeta(_Strict):
     """``mrta.json`` of a model file (format :data:`MODEL_FORMAT`)."""
 
     format: Literal[2] = Field(description="2 (the format this version reads)")
+    #: the training backend that wrote it (absent in SB3's files: sb3)
+    backend: Literal["sb3", "torchrl"] = Field("sb3", description="sb3 or torchrl")
     shape: ModelShape
     algo: str = Field(description="the algorithm it was trained with")
     net: MlpNet
@@ -168,13 +170,16 @@ class ModelMeta(_Strict):
 
     @model_validator(mode="after")
     def _algo_and_size(self) -> ModelMeta:
-        from learning.modes import get_mode
+        from learning.modes import get_algorithm, get_mode
 
         mode = get_mode(self.shape.mode)
         if self.algo not in mode.algos:
             raise FieldErrors(
                 [("algo", self.algo, f"mode {mode.name} trains with {', '.join(mode.algos)}")]
             )
+        if get_algorithm(self.algo).backend != self.backend:
+            raise FieldErrors([("backend", self.backend, f"algo {self.algo} is trained by "
+                                f"backend {get_algorithm(self.algo).backend}")])  # fmt: skip
         n = self.net.parameters(self.shape.observation_size, self.shape.actions)
         if n > MAX_PARAMETERS:
             raise FieldErrors(

@@ -228,10 +228,14 @@ def _check_imitation(mode: LearnedMode, teacher: str, episodes: int, epochs: int
 
 
 def _check_args(
-    mode: str, algo: str | None, timesteps: int, envs: int, seed: int, keep_checkpoints: int
-) -> tuple[LearnedMode, str]:
+    mode: str, algo: str | None, timesteps: int, envs: int, seed: int, keep_checkpoints: int,
+    backend: str = "sb3",
+) -> tuple[LearnedMode, str]:  # fmt: skip
     """The mode and the algorithm (``None``: the mode's default), and the counts, checked."""
     algo = resolve_algo(mode, algo)
+    if get_algorithm(algo).backend != backend:
+        raise ValueError(f"algo={algo!r} trains on the {get_algorithm(algo).backend} backend "
+                         f"(--backend {get_algorithm(algo).backend}), not on {backend}")  # fmt: skip
     for name, v, low in (("timesteps", timesteps, 1), ("envs", envs, 1), ("seed", seed, 0),
                          ("keep_checkpoints", keep_checkpoints, 0)):  # fmt: skip
         if isinstance(v, bool) or not isinstance(v, int) or v < low:
@@ -284,10 +288,10 @@ def _plan(
     scenario: Any, mode: str, algo: str | None, timesteps: int, seed: int, out: str | Path,
     envs: int, overrides: dict[str, Any] | None, resume: bool, auction: dict[str, Any] | None,
     hyperparams: dict[str, Any] | None, keep_checkpoints: int, imitate: str | None,
-    imitate_episodes: int, imitate_epochs: int,
+    imitate_episodes: int, imitate_epochs: int, backend: str = "sb3",
 ) -> _Plan:  # fmt: skip
     """Step 1: every argument checked, the scenario resolved; nothing built or written."""
-    spec, algo = _check_args(mode, algo, timesteps, envs, seed, keep_checkpoints)
+    spec, algo = _check_args(mode, algo, timesteps, envs, seed, keep_checkpoints, backend)
     overrides = dict(overrides or {})
     auction = dict(auction or {})
     if auction and not spec.takes_auction:

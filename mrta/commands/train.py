@@ -77,6 +77,18 @@ def train(
     ] = 10,
     workers: Annotated[int, typer.Option(help="Evaluation episodes run at once.", min=1)] = 2,
     progress: Annotated[bool, typer.Option(help="Show progress bars.")] = True,
+    backend: Annotated[
+        str,
+        typer.Option(
+            help="Training backend: sb3 (SB3's PPO/MaskablePPO, --envs) or "
+            "torchrl (mappo/ippo, --collectors; on Ray when RAY_ADDRESS is set)."
+        ),
+    ] = "sb3",
+    collectors: Annotated[
+        int,
+        typer.Option(help="torchrl backend: collector workers, one env each.", min=1, max=MAX_ENVS),
+    ] = 1,
+    net: Annotated[str, typer.Option(help="torchrl backend: the actor's network (mlp).")] = "mlp",
 ) -> None:
     """Train a parameter-shared PPO policy; write OUT/model.zip, OUT/config.yaml, checkpoints,
     TensorBoard logs, and an evaluation against every baseline on held-out seeds (OUT/eval)."""
@@ -89,15 +101,27 @@ def train(
     from mrta_env.config import ConfigError
 
     out_dir = out if out is not None else Path("runs") / "train" / f"{Path(scenario).stem}_{mode}"
+    if backend not in ("sb3", "torchrl"):
+        fail(f"--backend {backend!r}; allowed: sb3, torchrl")
+    if backend == "torchrl":
+        if imitate is not None or envs != 1:
+            fail("--imitate and --envs apply to --backend sb3; the torchrl backend collects on "
+                 "--collectors workers")  # fmt: skip
+        from learning.torchrl_backend.train import train as run_train  # noqa: F811
+    elif collectors != 1 or net != "mlp":
+        fail("--collectors and --net apply to --backend torchrl; the sb3 backend runs --envs "
+             "env copies")  # fmt: skip
     try:
+        extra = ({"collectors": collectors, "net": net} if backend == "torchrl"
+                 else {"envs": envs, "imitate": imitate, "imitate_episodes": imitate_episodes,
+                       "imitate_epochs": imitate_epochs})  # fmt: skip
         result = run_train(
             scenario, mode=mode, algo=algo, timesteps=timesteps, seed=seed, out=out_dir,
-            envs=envs, overrides=parse_sets(set_ or []), resume=resume,
+            overrides=parse_sets(set_ or []), resume=resume,
             auction=parse_params(auction or [], "--auction"),
             hyperparams=parse_params(hp or [], "--hp"), checkpoint_every=checkpoint_every,
-            keep_checkpoints=keep_checkpoints, imitate=imitate,
-            imitate_episodes=imitate_episodes, imitate_epochs=imitate_epochs,
-            progress=progress, command=shlex.join(["mrta", *sys.argv[1:]]),
+            keep_checkpoints=keep_checkpoints, progress=progress,
+            command=shlex.join(["mrta", *sys.argv[1:]]), **extra,
         )  # fmt: skip
     except (ConfigError, UsageFailure, OutputError, ValueError, TypeError) as exc:
         fail(str(exc))
