@@ -76,11 +76,14 @@ class SharedActor(nn.Module):
     ) -> torch.distributions.Distribution:
         """The action distribution on the rows ``x`` (``mask``: the allowed actions)."""
         out = self(x)
+        # no argument checks (a debugging aid that costs a share of every rollout step, as
+        # learning.run_files_sb3.no_distribution_checks says); a non-finite output still fails
         if self.continuous:
-            return torch.distributions.Normal(out, self.log_std.exp().expand_as(out))
+            scale = self.log_std.exp().expand_as(out)
+            return torch.distributions.Normal(out, scale, validate_args=False)
         if mask is not None:
             out = torch.where(mask, out, torch.full_like(out, MASKED_LOGIT))
-        return torch.distributions.Categorical(logits=out)
+        return torch.distributions.Categorical(logits=out, validate_args=False)
 
 
 def _mlp_actor(inputs: int, actions: int, continuous: bool, hidden: Sequence[int],

@@ -17,6 +17,9 @@ Three figures, described in ``docs/benchmarks.md``:
    the same run; skipped when the ``train`` extra (torch, stable-baselines3) is missing.
 6. **The spawn sampler's cost** per object (candidate draws, counted) at K = 3, 100 and 1000
    objects, at a reset and per respawn (:mod:`mrta.bench.spawn`).
+7. **The torchrl backend's frames/s**, collection with 1 and 2 MultiSync workers and 2 Ray
+   workers, and MAPPO training, against the raw env (:mod:`mrta.bench.torchrl`); skipped
+   without torchrl.
 
 >>> from mrta.bench import run_benchmarks, format_report
 >>> print(format_report(run_benchmarks(quick=True)))  # doctest: +SKIP
@@ -42,7 +45,7 @@ from collections.abc import Sequence
 from types import ModuleType
 from typing import Any
 
-from mrta.bench import api, assignment, spawn, training, workload, world
+from mrta.bench import api, assignment, spawn, torchrl, training, workload, world
 from mrta.bench.api import API_TARGET, MPE_MODULES, _measure_api, _simple_spread, bench_api
 from mrta.bench.assignment import AUCTION_N, AUCTION_TARGET, bench_assignment
 from mrta.bench.common import machine_info
@@ -103,7 +106,7 @@ __all__ = [
 ]
 
 #: the bench items, in the order they run and are reported
-ITEMS: tuple[ModuleType, ...] = (world, api, workload, assignment, training, spawn)
+ITEMS: tuple[ModuleType, ...] = (world, api, workload, assignment, training, spawn, torchrl)
 #: how the report names each item
 ITEM_NAMES: dict[str, str] = {item.KEY: item.TITLE for item in ITEMS}
 
