@@ -24,6 +24,9 @@ Three figures, described in ``docs/benchmarks.md``:
 8. **Decision cost**, ``policy.act(env)``, of the coalition, CFSTP and consensus policies at
    500 / 1000 / 2000 / 5000 robots and 30 / 300 objects, with its growth against n log n
    (:mod:`mrta.bench.decisions`).
+9. **The torchrl backend's frames/s**, collection with 1 and 2 MultiSync workers and 2 Ray
+   workers, and MAPPO training, against the raw env (:mod:`mrta.bench.torchrl`); skipped
+   without torchrl.
 
 >>> from mrta.bench import run_benchmarks, format_report
 >>> print(format_report(run_benchmarks(quick=True)))  # doctest: +SKIP
@@ -49,7 +52,17 @@ from collections.abc import Sequence
 from types import ModuleType
 from typing import Any
 
-from mrta.bench import api, assignment, decisions, spawn, training, vector, workload, world
+from mrta.bench import (
+    api,
+    assignment,
+    decisions,
+    spawn,
+    torchrl,
+    training,
+    vector,
+    workload,
+    world,
+)
 from mrta.bench.api import API_TARGET, MPE_MODULES, _measure_api, _simple_spread, bench_api
 from mrta.bench.assignment import AUCTION_N, AUCTION_TARGET, bench_assignment
 from mrta.bench.common import machine_info
@@ -119,6 +132,7 @@ ITEMS: tuple[ModuleType, ...] = (
     spawn,
     vector,
     decisions,
+    torchrl,
 )
 #: how the report names each item
 ITEM_NAMES: dict[str, str] = {item.KEY: item.TITLE for item in ITEMS}
