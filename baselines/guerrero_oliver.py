@@ -3,7 +3,9 @@ the physical-interference term in the group utility.
 
 Leaders and auction rounds are those of :mod:`baselines.coalition`. Here:
 
-* a robot's work capacity is paper 1 eq. 2 (:meth:`GuerreroOliver.work_capacity`), and by
+* a robot's work capacity is paper 1 eq. 2 (:meth:`GuerreroOliver.work_capacity`; every rule
+  reads it from one table per snapshot, :meth:`GuerreroOliver.capacity_table`, which a
+  subclass may override to supply other capacities, e.g. a learned utility), and by
   default it bids it (:meth:`LeaderAuction.bid`; a learned bid only changes the ranking):
   ``C_i V_i / (2 (C_i V_i + d))`` with ``d`` the distance it drives between loading at the
   object and unloading at the depot (the centre-to-centre distance less where it stops at each
@@ -162,10 +164,21 @@ class GuerreroOliver(LeaderAuction):
         if interference == "exponential" and self.model.exponential is None:
             raise ValueError(f"model={model!r} has no exponential fit; use interference=polynomial")
 
+    def capacity_table(self, snap: Snapshot) -> np.ndarray:
+        """The work capacity of every robot of ``snap`` for every task slot, ``(n_robots, K)``:
+        the one table every rule of the auction reads (election, ranking, the eq. 1 stop rule,
+        admission, aggregation), asked once per snapshot. Default: paper 1, eq. 2
+        (:func:`work_capacity_table`). A subclass that overrides it supplies its own
+        capacities (e.g. a learned utility); they must be finite and > 0."""
+        return work_capacity_table(snap.robots, snap.tasks, snap)
+
     def work_capacity(self, robot: RobotView, task: TaskView, snap: Snapshot) -> float:
         """Paper 1, eq. 2, charged on the distance the robot drives between loading and
         unloading (:meth:`Snapshot.driven_distance`). Robots bid it (paper 1 §2): the default
-        :meth:`LeaderAuction.bid`."""
+        :meth:`LeaderAuction.bid`. With a :meth:`capacity_table` of a subclass: that table's
+        entry for the pair."""
+        if type(self).capacity_table is not GuerreroOliver.capacity_table:
+            return float(self._capacities(snap)[robot.index, task.slot])
         return work_capacity(robot.load_capacity, robot.speed, snap.driven_distance(robot, task))
 
     def bid_matrix(self, robots: Sequence[RobotView], snap: Snapshot) -> np.ndarray:
@@ -181,11 +194,23 @@ class GuerreroOliver(LeaderAuction):
         return self._capacities(snap)[[r.index for r in robots]]
 
     def _capacities(self, snap: Snapshot) -> np.ndarray:
-        """Paper 1, eq. 2 of every robot for every task slot of ``snap`` (computed once per
-        snapshot: a snapshot never changes)."""
+        """:meth:`capacity_table` of ``snap`` (paper 1, eq. 2 by default), asked once per
+        snapshot: a snapshot never changes."""
         cached = getattr(self, "_capacity_table", None)
         if cached is None or cached[0] is not snap:
-            cached = (snap, work_capacity_table(snap.robots, snap.tasks, snap))
+            if type(self).capacity_table is GuerreroOliver.capacity_table:
+                table = work_capacity_table(snap.robots, snap.tasks, snap)
+            else:
+                table = np.asarray(self.capacity_table(snap), dtype=float)
+                shape = (len(snap.robots), len(snap.tasks))
+                if table.shape != shape:
+                    raise ValueError(
+                        f"{type(self).__name__}.capacity_table returned shape {table.shape}; "
+                        f"expected (n_robots, K) = {shape}"
+                    )
+                if not (np.isfinite(table).all() and (table > 0).all()):
+                    raise ValueError("work capacities must be finite numbers > 0")
+            cached = (snap, table)
             self._capacity_table = cached
         return cached[1]
 
