@@ -10,12 +10,14 @@ turns the base env's state into its network's input and its output into the base
 classes (the MLP, and by kind the others ``mrta train --net`` selects: ``set``, the
 slot-equivariant networks of :mod:`learning.nets`) and whether it takes action masks.
 
-The two built-in modes:
+The built-in modes:
 
 * ``task``: each free robot picks its task (:class:`learning.task_env.TaskChoiceEnv`);
   ``maskable_ppo`` (default) or ``ppo``;
 * ``bid``: each robot bids for every task slot in paper 1's auction
-  (:class:`learning.bid_env.BidEnv`); ``ppo``.
+  (:class:`learning.bid_env.BidEnv`); ``ppo``;
+* ``utility``: each robot gives its work capacity for every task slot, which paper 1's auction
+  reads wherever it reads eq. 2 (:class:`learning.utility_env.UtilityEnv`); ``ppo``.
 
 A new mode is one module (its env and its two ``learned`` hooks) and one
 :func:`register_mode` call; a new algorithm one :func:`register_algorithm` call.
@@ -308,6 +310,30 @@ def _bid_act(policy: Any, env: Any) -> dict[str, Any]:
     return policy.auction.act(env, bids=np.clip(np.asarray(bids, float), -1.0, 1.0))
 
 
+# --------------------------------------------------------------------------- utility mode
+
+
+def _utility_env(scenario: Any, overrides: dict[str, Any], auction: dict[str, Any]) -> Any:
+    from learning.utility_env import UtilityEnv
+
+    return UtilityEnv(scenario, auction=auction, **(overrides or {}))
+
+
+def _utility_reset(policy: Any, env: Any) -> None:
+    from learning.utility_env import LearnedCapacityAuction
+
+    policy.auction = LearnedCapacityAuction(**policy.meta["auction"])
+    policy.auction.reset(env)
+
+
+def _utility_act(policy: Any, env: Any) -> dict[str, Any]:
+    from learning.utility_env import capacity_of, utility_observations
+
+    rows, _ = base_rows(env)
+    x = utility_observations(rows, policy.auction, env.unwrapped.snapshot())
+    return policy.auction.act_with(env, capacity_of(policy.predict(x)))
+
+
 # --------------------------------------------------------------------------- the built-ins
 
 
@@ -365,5 +391,13 @@ register_mode(
         lambda size, actions: (_box(size), _discrete(actions)), _task_act,
         algos=("maskable_ppo", "ppo"), default_algo="maskable_ppo", random_actions=_task_random,
         imitation=True,
+    )
+)  # fmt: skip
+register_mode(
+    LearnedMode(
+        "utility", "learn the work capacity paper 1's auction reads", _utility_env, _bid_sizes,
+        lambda size, actions: (_box(size), _box(actions, -1.0, 1.0)), _utility_act,
+        algos=("ppo",), default_algo="ppo", reset=_utility_reset, random_actions=_bid_random,
+        takes_auction=True, check_auction=_check_auction,
     )
 )  # fmt: skip

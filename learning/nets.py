@@ -311,6 +311,11 @@ register_layout(
 register_layout(
     "bid", ModeLayout(_bid_extras, lambda K: (K, tuple(range(K)), ()), lambda a: a, _bid_base)
 )
+# the utility env's observation has the bid env's sizes (learning.utility_env): same layout
+register_layout(
+    "utility",
+    ModeLayout(_bid_extras, lambda K: (K, tuple(range(K)), ()), lambda a: a, _bid_base),
+)
 
 
 # --------------------------------------------------------------------------- the networks

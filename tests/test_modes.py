@@ -109,7 +109,7 @@ def test_a_mode_registered_from_a_test_file_trains_and_plays(toy_mode, tiny, tmp
 
 def test_a_mode_is_refused_once_unregistered(tiny, tmp_path):
     assert "toy_no_mask" not in mode_names()
-    with pytest.raises(ValueError, match="mode='toy_no_mask'; allowed: bid, task"):
+    with pytest.raises(ValueError, match="mode='toy_no_mask'; allowed: bid, task, utility"):
         train(tiny, mode="toy_no_mask", out=tmp_path / "r", progress=False)
     assert not (tmp_path / "r").exists()
 

@@ -150,7 +150,7 @@ def test_a_resumed_run_continues_from_its_checkpoint(tiny, tmp_path, entry_point
             {"mode": "bid", "algo": "maskable_ppo"},
             "algo='maskable_ppo' does not train mode='bid'; mode 'bid' trains with ppo",
         ),
-        ({"mode": "vote"}, "mode='vote'; allowed: bid, task"),
+        ({"mode": "vote"}, "mode='vote'; allowed: bid, task, utility"),
         ({"algo": "a2c"}, "algo='a2c'; allowed: ppo, maskable_ppo"),
         ({"timesteps": 0}, "timesteps=0"),
         ({"mode": "task", "auction": {"interference": "polynomial"}}, "only apply to mode='bid'"),
