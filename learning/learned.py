@@ -16,7 +16,11 @@ and any ``env.nearby_robots`` without ``any_team_size``.
 * task mode: the model picks each free robot's task (the masks of
   :func:`learning.task_env.decision_masks`; a robot at work keeps its task);
 * bid mode: the model outputs every robot's bids and ``guerrero_oliver``'s auction (with the
-  auction parameters the model was trained with) forms the coalitions.
+  auction parameters the model was trained with) forms the coalitions;
+* utility mode: the model outputs every robot's work capacity for every task slot
+  (:func:`learning.utility_env.capacity_of` of its output) and ``guerrero_oliver``'s auction
+  (with the auction parameters the model was trained with) reads them wherever it reads
+  eq. 2 (:class:`learning.utility_env.LearnedCapacityAuction`).
 
 The model file is read without unpickling anything (:mod:`learning.run_files`): its
 ``mrta.json`` is validated, the network it describes is built, and its weights are loaded with
