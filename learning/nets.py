@@ -257,14 +257,15 @@ def layout_of_size(mode: str, size: int, actions: int) -> SlotLayout:
 def slot_layout(env: Any, mode: str | None = None) -> SlotLayout:
     """The layout of ``env``'s observations for a set network: ``env`` the base env
     (:class:`mrta_env.environment.MRTAParallelEnv`, or a wrapper of it), the task-choice env
-    or the bid env; ``mode`` the learner's mode (default: ``"bid"`` for a bid env, else
-    ``"task"``). In task mode the input is the base observation with the action mask appended
-    (what :class:`learning.task_env.TaskChoiceEnv` hands out)."""
+    or the bid env; ``mode`` the learner's mode (default: the env's ``layout_mode`` if it has
+    one, e.g. ``"utility"``; else ``"bid"`` for a bid env, else ``"task"``). In task mode the
+    input is the base observation with the action mask appended (what
+    :class:`learning.task_env.TaskChoiceEnv` hands out)."""
     base = getattr(env, "base", None) or env.unwrapped
     if mode is None:
         from learning.bid_env import BidEnv
 
-        mode = "bid" if isinstance(env, BidEnv) else "task"
+        mode = getattr(env, "layout_mode", None) or ("bid" if isinstance(env, BidEnv) else "task")
     return layout_for(mode, int(base.K), int(base.M))
 
 

@@ -185,6 +185,8 @@ class UtilityEnv(BidEnv):
     docstring."""
 
     metadata = dict(MRTAParallelEnv.metadata, name="mrta_utility_v0")
+    #: the mode whose set-network layout reads this env's observations (learning.nets)
+    layout_mode = "utility"
 
     def __init__(
         self,

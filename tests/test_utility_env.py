@@ -9,14 +9,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
-from pettingzoo.test import parallel_api_test
+from pettingzoo.test import parallel_api_test, parallel_seed_test
 from typer.testing import CliRunner
 
 import baselines
 import mrta_env
 from baselines.guerrero_oliver import work_capacity_table
 from learning.modes import get_mode
-from learning.nets import layout_for, layout_of_size
+from learning.nets import layout_for, layout_of_size, slot_layout
 from learning.run_files import read_model_meta
 from learning.utility_env import (
     CAP_HIGH,
@@ -107,6 +107,22 @@ def test_a_network_returning_eq2_reproduces_guerrero_oliver(deadline_mode):
     assert m["tasks_finished"] > 0 and m["on_time"] > 0
 
 
+def test_the_two_deadline_modes_differ_on_that_episode():
+    """So that the reproduction above is checked for two different episodes."""
+    traces = []
+    for deadline_mode in ("full", "remaining"):
+        env = mrta_env.parallel_env("deadline", **EPISODE)
+        go = baselines.make("guerrero_oliver", deadline_mode=deadline_mode)
+        env.reset(seed=3)
+        go.reset(env)
+        trace = []
+        while env.agents:
+            trace.append(go.act(env))
+            env.step(trace[-1])
+        traces.append(trace)
+    assert traces[0] != traces[1]
+
+
 class _StubLearned:
     """What the ``learned`` policy hands the mode's hooks, with a network returning eq. 2."""
 
@@ -155,6 +171,7 @@ def test_capacities_decide_the_group_sizes():
 
 def test_parallel_api_and_observations_in_space():
     parallel_api_test(utility_env("deadline", **SHORT), num_cycles=100)
+    parallel_seed_test(lambda: utility_env("deadline", **SHORT), num_cycles=100)
     env = utility_env("deadline", **SHORT, **HETERO, auction={"interference": "polynomial"})
     obs, _ = env.reset(seed=2)
     rng = np.random.default_rng(0)
@@ -163,6 +180,7 @@ def test_parallel_api_and_observations_in_space():
             assert env.observation_space(a).contains(o), a
         obs, *_ = env.step({a: rng.uniform(-1, 1, env.K).astype(np.float32) for a in env.agents})
     L = layout_for("utility", env.K, env.base.M)
+    assert slot_layout(env) == L  # the env names its layout's mode
     assert L.size == env.observation_space("robot_0").shape[0] and L.actions == env.K
     assert layout_of_size("utility", L.size, L.actions) == L
 
