@@ -79,6 +79,8 @@ def _entry(fn: object, args: tuple) -> object:
 __all__ = ["World"]
 
 _WANDER_POOL = 1024
+#: motor-noise renewals drawn at once (:meth:`World._renew_noise`)
+_NOISE_POOL = 32
 #: the physics space is rebuilt from the world's arrays every this many ticks, in every
 #: episode, copied or not: a copy taken at any tick replays from the last rebuild, so it
 #: leaves the original untouched and continues exactly like it (:meth:`World.__getstate__`)
@@ -331,10 +333,26 @@ class World:
         self.wander_ptr[0] = 0
 
     def _renew_noise(self) -> None:
-        gain = self.cfg.behaviour.noise_gain
-        ang = self._noise_rng.uniform(0.0, 2 * math.pi, self.n)
-        self.RF[:, RobotFloat.NOISE_X] = gain * np.cos(ang)
-        self.RF[:, RobotFloat.NOISE_Y] = gain * np.sin(ang)
+        """Every robot's next motor-noise vector: ``noise_gain`` times the unit vector of an
+        angle drawn uniformly from the noise stream, ``n`` angles per renewal.
+
+        The angles of :data:`_NOISE_POOL` renewals are drawn, and their vectors computed, in
+        one call (a generator's ``uniform`` of ``m * n`` values draws exactly the values of
+        ``m`` calls of ``n``, and ``cos`` / ``sin`` act element by element on contiguous
+        arrays either way), so the draws and the vectors are those of one renewal at a
+        time, bit for bit, at a fraction of the cost."""
+        pool, row = self.__dict__.get("_noise_pool"), self.__dict__.get("_noise_row", 0)
+        if pool is None or row >= len(pool[0]):
+            gain, n = self.cfg.behaviour.noise_gain, self.n
+            ang = self._noise_rng.uniform(0.0, 2 * math.pi, _NOISE_POOL * n)
+            pool = self._noise_pool = (
+                (gain * np.cos(ang)).reshape(_NOISE_POOL, n),
+                (gain * np.sin(ang)).reshape(_NOISE_POOL, n),
+            )
+            row = 0
+        self.RF[:, RobotFloat.NOISE_X] = pool[0][row]
+        self.RF[:, RobotFloat.NOISE_Y] = pool[1][row]
+        self._noise_row = row + 1
 
     def _others(self, k: int) -> np.ndarray:
         """``(m, 2)``: the positions of the active objects of the slots other than ``k``."""
