@@ -39,6 +39,9 @@ from mrta_env.task_kinds import TaskKind
 __all__ = ["STATIC_ATTEMPTS", "Planned", "Spawner", "place_robots"]
 #: candidates an object draws before its place is taken from the lattice of valid points
 STATIC_ATTEMPTS = 64
+#: uniform candidates drawn at a time once nothing else draws from the object's stream
+#: (:meth:`Spawner._uniform_place`; it divides :data:`STATIC_ATTEMPTS`)
+_DRAWN_AHEAD = 16
 #: points per side of the lattice of valid places (built once per episode, when first needed)
 LATTICE = 256
 #: draws tried per robot before the layout is refused
@@ -112,6 +115,36 @@ class Spawner:
             return self.depot + spawn.distance * np.array([math.cos(a), math.sin(a)])
         return rng.uniform(self.lo, self.hi)
 
+    def _uniform_place(self, rng: np.random.Generator) -> np.ndarray | None:
+        """The first uniform candidate that obeys the static rule, or ``None`` after
+        :data:`STATIC_ATTEMPTS`: the candidates of :meth:`_candidate` and :meth:`_static_ok`,
+        bit for bit, at a fraction of their cost. ``rng.uniform(lo, hi)`` is ``lo + (hi - lo)
+        * u`` for the next two doubles ``u`` of ``rng.random``, so the candidates are drawn
+        :data:`_DRAWN_AHEAD` at a time and checked in plain floats. A chunk may draw past the
+        accepted candidate (the stream is then left unused, :meth:`plan`); the chunks add up
+        to :data:`STATIC_ATTEMPTS` exactly, so the lattice draws where it did."""
+        lo0, lo1 = float(self.lo[0]), float(self.lo[1])
+        hi0, hi1 = float(self.hi[0]), float(self.hi[1])
+        r0, r1 = float(self.hi[0] - self.lo[0]), float(self.hi[1] - self.lo[1])
+        d0, d1 = float(self.depot[0]), float(self.depot[1])
+        clear = self.depot_clear
+        band = getattr(self.tasks.spawn, "depot_distance", None)
+        b0, b1 = (-math.inf, math.inf) if band is None else (band[0], band[1])
+        left = STATIC_ATTEMPTS
+        while left:
+            m = min(left, _DRAWN_AHEAD)
+            left -= m
+            u = rng.random(2 * m).tolist()
+            for j in range(0, 2 * m, 2):
+                self.draws += 1
+                x, y = lo0 + r0 * u[j], lo1 + r1 * u[j + 1]
+                if x < lo0 or x > hi0 or y < lo1 or y > hi1:
+                    continue
+                dd = math.hypot(x - d0, y - d1)
+                if dd >= clear and b0 <= dd <= b1:
+                    return np.array([x, y])
+        return None
+
     def feasible_points(self) -> np.ndarray:
         """``(m, 2)``: a fixed lattice of places that obey the static rule (for a ring, points
         of the ring 1/4096 of a turn apart); built once, when first needed."""
@@ -127,13 +160,19 @@ class Spawner:
             self._lattice = pts[[self._static_ok(p) for p in pts]]
         return self._lattice
 
-    def _static_place(self, rng: np.random.Generator) -> np.ndarray:
+    def _static_place(self, rng: np.random.Generator, last: bool = False) -> np.ndarray:
         """The first candidate that obeys the static rule; after :data:`STATIC_ATTEMPTS`, a
-        point of the lattice."""
-        for _ in range(STATIC_ATTEMPTS):
-            p = self._candidate(rng)
-            if self._static_ok(p):
+        point of the lattice. ``last``: nothing draws from ``rng`` after this call unless the
+        lattice is reached, so uniform candidates may be drawn ahead (:meth:`_uniform_place`)."""
+        if last and not isinstance(self.tasks.spawn, RingSpawn):
+            p = self._uniform_place(rng)
+            if p is not None:
                 return p
+        else:
+            for _ in range(STATIC_ATTEMPTS):
+                p = self._candidate(rng)
+                if self._static_ok(p):
+                    return p
         pts = self.feasible_points()
         if not len(pts):
             raise ValueError(
@@ -173,7 +212,7 @@ class Spawner:
             self.draws += 1
             p = np.array(spawn.positions[int(rng.integers(len(spawn.positions)))], float)
         else:
-            p = self._static_place(rng)
+            p = self._static_place(rng, last=not initial)
             if initial and not self.clear(p, others):
                 first = p
                 for _ in range(STATIC_ATTEMPTS - 1):
