@@ -138,13 +138,17 @@ class Physics:
         self.task_bodies = []
         space = pymunk.Space()
         space.gravity = (0.0, 0.0)
-        for i in range(self.n):
-            body = pymunk.Body(1.0, math.inf)
-            body.position = (robot_xy[i, 0], robot_xy[i, 1])
-            shape = pymunk.Circle(body, self.radius[i])
-            shape.friction = 0.0
-            shape.elasticity = 0.0
-            space.add(body, shape)
+        # one circle per robot, frictionless and inelastic (pymunk's defaults), added in one
+        # call: the bodies in robot order, then their shapes in the same order (Chipmunk
+        # numbers shapes in the order they are added; a body's place in the space is its own)
+        bodies, shapes = [], []
+        Body, Circle = pymunk.Body, pymunk.Circle
+        for (x, y), r in zip(robot_xy.tolist(), self.radius.tolist(), strict=True):
+            body = Body(1.0, math.inf)
+            body.position = (x, y)
+            bodies.append(body)
+            shapes.append(Circle(body, r))
+        space.add(*bodies, *shapes)
         t = WALL
         w, h = self.width, self.height
         for a, b in (((-t, -t), (w + t, -t)), ((w + t, -t), (w + t, h + t))):
