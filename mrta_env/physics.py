@@ -180,11 +180,62 @@ class Physics:
         self._write_buf = pb.Buffer()
         self._write_buf.set_float_buf(self.vel)
         self.io = BatchIO(space, self._read_buf, self._write_buf)
+        self.step = self._bound_step()
+
+    def _bound_step(self):
+        """:meth:`step` for this space with everything it touches bound once (it runs every
+        tick, and at 10 robots its attribute look-ups weigh against the physics itself): the
+        velocities in, ``substeps`` calls of ``space.step``, the positions out, as
+        :meth:`step` does them."""
+        io, dt, substeps = self.io, self.dt, self._substeps
+        space_step = self.space.step
+        write, read = io.write, io.read
+        if write == io._fast_write and read == io._fast_read:
+            each, cspace = io._each, io._cspace
+            set_fn, set_, farr_w, n = io._set_fn, io._set, io._farr_w, io._n
+            get_fn, get, farr_r = io._get_fn, io._get, io._farr_r
+
+            def step(timer=None) -> int:
+                farr_w.num = 0
+                each(cspace, set_fn, set_)
+                farr_w.num = n
+                spent = 0
+                if timer is None:
+                    for _ in substeps:
+                        space_step(dt)
+                else:
+                    t0 = timer()
+                    for _ in substeps:
+                        space_step(dt)
+                    spent = timer() - t0
+                farr_r.num = 0
+                each(cspace, get_fn, get)
+                return spent
+
+        else:
+
+            def step(timer=None) -> int:
+                write()
+                spent = 0
+                if timer is None:
+                    for _ in substeps:
+                        space_step(dt)
+                else:
+                    t0 = timer()
+                    for _ in substeps:
+                        space_step(dt)
+                    spent = timer() - t0
+                read()
+                return spent
+
+        step.__doc__ = Physics.step.__doc__
+        return step
 
     def step(self, timer=None) -> int:
         """One tick of physics: the velocities in, ``substeps`` steps, the positions out.
         With ``timer`` (e.g. ``time.perf_counter_ns``) returns the time spent in
-        ``space.step`` (the physics floor), else 0."""
+        ``space.step`` (the physics floor), else 0. (A built space replaces this method by
+        the same steps bound to it, :meth:`_bound_step`.)"""
         io, space, dt = self.io, self.space, self.dt
         assert io is not None and space is not None, "step() before build()"
         io.write()
@@ -212,5 +263,6 @@ class Physics:
         if self.space is not None:
             for key in ("space", "task_bodies", "_read_buf", "_write_buf", "io", "body_pos"):
                 del state[key]  # body_pos: a view of the space's buffer, rebuilt with it
+            state.pop("step", None)  # bound to the space (_bound_step)
             state.update(space=None, task_bodies=[], io=None, needs_build=True)
         return state
