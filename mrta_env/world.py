@@ -604,23 +604,29 @@ class World:
         logged = tick  # ticks from here on go into the log (a rebuild starts a new one)
         carried = False  # whether this call had seen an event when its logged part began
         self.had_event = False
+        due = tick  # the next tick that rebuilds the space or renews the noise (or later)
         while tick < end:
-            if tick % REBUILD_PERIOD == 0 and step is not None and self._rebuilt < tick:
-                t0 = 0 if parts is None else parts()
-                if tick > logged:
-                    self._log.append(("_replay_ticks", tick - logged, carried))
-                RF[:, RobotFloat.X] = body_pos[0 : 2 * self.n : 2]
-                RF[:, RobotFloat.Y] = body_pos[1 : 2 * self.n : 2]
-                self._rebuild_space()
-                self._rebuilt = tick
-                if tick % (REBUILD_PERIOD * CHECKPOINT_EVERY) == 0:
-                    self._take_checkpoint()
-                logged, carried = tick, self.had_event
-                vel, body_pos, step = physics.vel, physics.body_pos, physics.step
-                if parts is not None:
-                    self.rebuild_ns += parts() - t0
-            if tick % noise_period == 0:
-                self._renew_noise()
+            if tick >= due:  # no tick before it is a multiple of either period
+                if tick % REBUILD_PERIOD == 0 and step is not None and self._rebuilt < tick:
+                    t0 = 0 if parts is None else parts()
+                    if tick > logged:
+                        self._log.append(("_replay_ticks", tick - logged, carried))
+                    RF[:, RobotFloat.X] = body_pos[0 : 2 * self.n : 2]
+                    RF[:, RobotFloat.Y] = body_pos[1 : 2 * self.n : 2]
+                    self._rebuild_space()
+                    self._rebuilt = tick
+                    if tick % (REBUILD_PERIOD * CHECKPOINT_EVERY) == 0:
+                        self._take_checkpoint()
+                    logged, carried = tick, self.had_event
+                    vel, body_pos, step = physics.vel, physics.body_pos, physics.step
+                    if parts is not None:
+                        self.rebuild_ns += parts() - t0
+                if tick % noise_period == 0:
+                    self._renew_noise()
+                due = min(
+                    tick - tick % REBUILD_PERIOD + REBUILD_PERIOD,
+                    tick - tick % noise_period + noise_period,
+                )
             if explore and wptr[0] > _WANDER_POOL // 2:
                 self._refill_wander()
             if parts is None:
