@@ -79,6 +79,8 @@ def _entry(fn: object, args: tuple) -> object:
 __all__ = ["World"]
 
 _WANDER_POOL = 1024
+#: motor-noise renewals drawn at once (:meth:`World._renew_noise`)
+_NOISE_POOL = 32
 #: the physics space is rebuilt from the world's arrays every this many ticks, in every
 #: episode, copied or not: a copy taken at any tick replays from the last rebuild, so it
 #: leaves the original untouched and continues exactly like it (:meth:`World.__getstate__`)
@@ -331,10 +333,26 @@ class World:
         self.wander_ptr[0] = 0
 
     def _renew_noise(self) -> None:
-        gain = self.cfg.behaviour.noise_gain
-        ang = self._noise_rng.uniform(0.0, 2 * math.pi, self.n)
-        self.RF[:, RobotFloat.NOISE_X] = gain * np.cos(ang)
-        self.RF[:, RobotFloat.NOISE_Y] = gain * np.sin(ang)
+        """Every robot's next motor-noise vector: ``noise_gain`` times the unit vector of an
+        angle drawn uniformly from the noise stream, ``n`` angles per renewal.
+
+        The angles of :data:`_NOISE_POOL` renewals are drawn, and their vectors computed, in
+        one call (a generator's ``uniform`` of ``m * n`` values draws exactly the values of
+        ``m`` calls of ``n``, and ``cos`` / ``sin`` act element by element on contiguous
+        arrays either way), so the draws and the vectors are those of one renewal at a
+        time, bit for bit, at a fraction of the cost."""
+        pool, row = self.__dict__.get("_noise_pool"), self.__dict__.get("_noise_row", 0)
+        if pool is None or row >= len(pool[0]):
+            gain, n = self.cfg.behaviour.noise_gain, self.n
+            ang = self._noise_rng.uniform(0.0, 2 * math.pi, _NOISE_POOL * n)
+            pool = self._noise_pool = (
+                (gain * np.cos(ang)).reshape(_NOISE_POOL, n),
+                (gain * np.sin(ang)).reshape(_NOISE_POOL, n),
+            )
+            row = 0
+        self.RF[:, RobotFloat.NOISE_X] = pool[0][row]
+        self.RF[:, RobotFloat.NOISE_Y] = pool[1][row]
+        self._noise_row = row + 1
 
     def _others(self, k: int) -> np.ndarray:
         """``(m, 2)``: the positions of the active objects of the slots other than ``k``."""
@@ -586,23 +604,29 @@ class World:
         logged = tick  # ticks from here on go into the log (a rebuild starts a new one)
         carried = False  # whether this call had seen an event when its logged part began
         self.had_event = False
+        due = tick  # the next tick that rebuilds the space or renews the noise (or later)
         while tick < end:
-            if tick % REBUILD_PERIOD == 0 and step is not None and self._rebuilt < tick:
-                t0 = 0 if parts is None else parts()
-                if tick > logged:
-                    self._log.append(("_replay_ticks", tick - logged, carried))
-                RF[:, RobotFloat.X] = body_pos[0 : 2 * self.n : 2]
-                RF[:, RobotFloat.Y] = body_pos[1 : 2 * self.n : 2]
-                self._rebuild_space()
-                self._rebuilt = tick
-                if tick % (REBUILD_PERIOD * CHECKPOINT_EVERY) == 0:
-                    self._take_checkpoint()
-                logged, carried = tick, self.had_event
-                vel, body_pos, step = physics.vel, physics.body_pos, physics.step
-                if parts is not None:
-                    self.rebuild_ns += parts() - t0
-            if tick % noise_period == 0:
-                self._renew_noise()
+            if tick >= due:  # no tick before it is a multiple of either period
+                if tick % REBUILD_PERIOD == 0 and step is not None and self._rebuilt < tick:
+                    t0 = 0 if parts is None else parts()
+                    if tick > logged:
+                        self._log.append(("_replay_ticks", tick - logged, carried))
+                    RF[:, RobotFloat.X] = body_pos[0 : 2 * self.n : 2]
+                    RF[:, RobotFloat.Y] = body_pos[1 : 2 * self.n : 2]
+                    self._rebuild_space()
+                    self._rebuilt = tick
+                    if tick % (REBUILD_PERIOD * CHECKPOINT_EVERY) == 0:
+                        self._take_checkpoint()
+                    logged, carried = tick, self.had_event
+                    vel, body_pos, step = physics.vel, physics.body_pos, physics.step
+                    if parts is not None:
+                        self.rebuild_ns += parts() - t0
+                if tick % noise_period == 0:
+                    self._renew_noise()
+                due = min(
+                    tick - tick % REBUILD_PERIOD + REBUILD_PERIOD,
+                    tick - tick % noise_period + noise_period,
+                )
             if explore and wptr[0] > _WANDER_POOL // 2:
                 self._refill_wander()
             if parts is None:
