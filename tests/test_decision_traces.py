@@ -129,6 +129,24 @@ for _n, _comm, _seed in ((10, None, 0), (15, 3.0, 1), (20, 2.0, 2)):
         _seed,
         80,
     )
+# paper 3's one-on-one rules, with perfect communication and on comm graphs of several
+# components (where the distributed auction, stale claims and relaying done robots apply)
+for _policy, _params in (
+    ("bertsekas", {}),
+    ("bertsekas", {"distributed": False}),
+    ("fcfs", {}),
+    ("lexicographic", {}),
+):
+    _key = _policy + ("_central" if _params else "")
+    for _n, _comm, _seed in ((10, None, 0), (15, 3.0, 1), (20, 2.0, 2)):
+        CASES[f"{_key}_n{_n}_comm{_comm}"] = (
+            _policy,
+            _params,
+            "dynamic_assignment",
+            {"robots.0.count": _n, "tasks.count": _n, "world.comm_range": _comm},
+            _seed,
+            80,
+        )
 
 
 def _digest(value: Any) -> str:
@@ -241,6 +259,11 @@ def test_traces_exercise_the_protocols() -> None:
     cases = _traces()["cases"]
     assert sum(c["counters"].get("transfers", 0) for k, c in cases.items() if "preemption" in k)
     assert all(c["counters"]["rounds"] > 0 for k, c in cases.items() if k.startswith("cbaa"))
+    assert all(
+        c["counters"]["rounds"] > 0
+        for k, c in cases.items()
+        if k.startswith("bertsekas_n") and not k.endswith("None")
+    )
     assert set(cases) == set(CASES)
 
 
