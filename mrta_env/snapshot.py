@@ -7,7 +7,8 @@ can never change the world except through the env's actions.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+from typing import Any
 
 import numpy as np
 
@@ -138,75 +139,86 @@ def _ro(a: np.ndarray) -> np.ndarray:
     return a
 
 
+_new = object.__new__
+_ROBOT_FIELDS = tuple(f.name for f in fields(RobotView))
+_TASK_FIELDS = tuple(f.name for f in fields(TaskView))
+
+
+def _views(cls: type, names: tuple[str, ...], columns: list[list[Any]]) -> tuple[Any, ...]:
+    """One frozen ``cls`` per row of ``columns`` (one list per field of ``names``, in field
+    order), equal field by field to ``cls(*row)``. The generated ``__init__`` of a frozen
+    dataclass sets every field through ``object.__setattr__``; filling the instance dict at
+    once costs half as much, which is most of a snapshot at a thousand robots."""
+    out = []
+    append = out.append
+    for row in zip(*columns, strict=True):
+        view = _new(cls)
+        view.__dict__.update(zip(names, row, strict=True))
+        append(view)
+    return tuple(out)
+
+
+def _none_below_zero(values: np.ndarray) -> list[int | None]:
+    """``values`` as Python ints, ``None`` where negative."""
+    return [None if v < 0 else v for v in values.tolist()]
+
+
 def take_snapshot(world) -> Snapshot:  # world: mrta_env.world.World (kept untyped: no cycle)
     """Build a :class:`Snapshot` of ``world`` now."""
     RF, RI, TF, TI = world.RF, world.RI, world.TF, world.TI
+    n, K = world.n, world.K
     comps = world.comm_components()
-    # each column as a Python list once (not one numpy scalar per robot and field): floats
-    # and ints already
-    task_of = RI[:, RobotInt.TASK].tolist()
+    # each column as a Python list once (floats and ints already), not one numpy scalar per
+    # robot and field
+    task_of = RI[:, RobotInt.TASK]
     members: dict[int, list[int]] = {}
-    for i, a in enumerate(task_of):
-        if a >= 0:
-            members.setdefault(int(a), []).append(i)
-    columns = zip(
-        range(world.n),
-        RF[:, RobotFloat.X].tolist(),
-        RF[:, RobotFloat.Y].tolist(),
-        RF[:, RobotFloat.VX].tolist(),
-        RF[:, RobotFloat.VY].tolist(),
-        RF[:, RobotFloat.RADIUS].tolist(),
-        RI[:, RobotInt.CAPACITY].tolist(),
-        RF[:, RobotFloat.SPEED].tolist(),
-        RI[:, RobotInt.LOAD].tolist(),
-        RI[:, RobotInt.STATUS].tolist(),
-        task_of,
-        np.asarray(comps).tolist(),
-        RI[:, RobotInt.NEEDS_DECISION].tolist(),
-        strict=True,
+    assigned = np.flatnonzero(task_of >= 0)
+    for i, a in zip(assigned.tolist(), task_of[assigned].tolist(), strict=True):
+        members.setdefault(a, []).append(i)
+    robots = _views(
+        RobotView,
+        _ROBOT_FIELDS,
+        [
+            list(range(n)),
+            RF[:, RobotFloat.X].tolist(),
+            RF[:, RobotFloat.Y].tolist(),
+            RF[:, RobotFloat.VX].tolist(),
+            RF[:, RobotFloat.VY].tolist(),
+            RF[:, RobotFloat.RADIUS].tolist(),
+            RI[:, RobotInt.CAPACITY].tolist(),
+            RF[:, RobotFloat.SPEED].tolist(),
+            RI[:, RobotInt.LOAD].tolist(),
+            [STATUS_NAMES[s] for s in RI[:, RobotInt.STATUS].tolist()],
+            _none_below_zero(task_of),
+            np.asarray(comps).tolist(),
+            (RI[:, RobotInt.NEEDS_DECISION] != 0).tolist(),
+        ],
     )
-    robots = tuple(
-        RobotView(
-            index=i,
-            x=x,
-            y=y,
-            vx=vx,
-            vy=vy,
-            radius=radius,
-            load_capacity=capacity,
-            speed=speed,
-            load=load,
-            status=STATUS_NAMES[status],
-            assignment=None if task < 0 else task,
-            component=int(comp),
-            needs_decision=bool(decide),
-        )
-        for i, x, y, vx, vy, radius, capacity, speed, load, status, task, comp, decide in columns
+    depot_distance = np.hypot(
+        TF[:, TaskFloat.X] - world.depot[0], TF[:, TaskFloat.Y] - world.depot[1]
     )
-    kind = world.kind.name
-    tasks = tuple(
-        TaskView(
-            slot=k,
-            uid=int(TI[k, TaskInt.UID]),
-            kind=kind,
-            active=bool(TI[k, TaskInt.ACTIVE]),
-            x=float(TF[k, TaskFloat.X]),
-            y=float(TF[k, TaskFloat.Y]),
-            size=float(TF[k, TaskFloat.SIZE]),
-            weight=int(TI[k, TaskInt.WEIGHT]),
-            remaining=int(TI[k, TaskInt.REMAINING]),
-            in_transit=int(TI[k, TaskInt.IN_TRANSIT]),
-            delivered=int(TI[k, TaskInt.DELIVERED]),
-            priority=int(TI[k, TaskInt.PRIORITY]),
-            deadline=None if TI[k, TaskInt.DEADLINE] < 0 else int(TI[k, TaskInt.DEADLINE]),
-            appear=int(TI[k, TaskInt.APPEAR]),
-            found=None if TI[k, TaskInt.FOUND] < 0 else int(TI[k, TaskInt.FOUND]),
-            depot_distance=float(
-                np.hypot(TF[k, TaskFloat.X] - world.depot[0], TF[k, TaskFloat.Y] - world.depot[1])
-            ),
-            coalition=tuple(members.get(k, ())),
-        )
-        for k in range(world.K)
+    tasks = _views(
+        TaskView,
+        _TASK_FIELDS,
+        [
+            list(range(K)),
+            TI[:, TaskInt.UID].tolist(),
+            [world.kind.name] * K,
+            (TI[:, TaskInt.ACTIVE] != 0).tolist(),
+            TF[:, TaskFloat.X].tolist(),
+            TF[:, TaskFloat.Y].tolist(),
+            TF[:, TaskFloat.SIZE].tolist(),
+            TI[:, TaskInt.WEIGHT].tolist(),
+            TI[:, TaskInt.REMAINING].tolist(),
+            TI[:, TaskInt.IN_TRANSIT].tolist(),
+            TI[:, TaskInt.DELIVERED].tolist(),
+            TI[:, TaskInt.PRIORITY].tolist(),
+            _none_below_zero(TI[:, TaskInt.DEADLINE]),
+            TI[:, TaskInt.APPEAR].tolist(),
+            _none_below_zero(TI[:, TaskInt.FOUND]),
+            depot_distance.tolist(),
+            [tuple(members.get(k, ())) for k in range(K)],
+        ],
     )
     w = world.cfg.world
     return Snapshot(
