@@ -158,23 +158,17 @@ class DynamicAllocation(Policy):
         # ... and exchanges records multi-hop inside its connected component; for every robot
         # the newest record among the members wins (paper 3 §3, "most up-to-date information").
         comps = np.asarray(snap.components)
-        groups = [np.flatnonzero(comps == c) for c in np.unique(comps)]
+        groups, group_links = _split_components(
+            comps, None if snap.comm_range is None else snap.links
+        )
         for members in groups:
             if members.size > 1:
                 self._merge(members)
-
-        if snap.comm_range is None:  # perfect communication: complete graph
-            adjacency = ~np.eye(n, dtype=bool)
-        else:
-            adjacency = np.zeros((n, n), dtype=bool)
-            links = np.asarray(snap.links, dtype=np.int64).reshape(-1, 2)
-            adjacency[links[:, 0], links[:, 1]] = True
-            adjacency[links[:, 1], links[:, 0]] = True
         known = np.asarray(snap.known, dtype=bool)
 
         target = assign.copy()
         self.last_rounds = 0
-        for members in groups:
+        for members, links in zip(groups, group_links, strict=True):
             robots = members[~self.done[members]]
             if not robots.size:
                 continue
@@ -183,15 +177,13 @@ class DynamicAllocation(Policy):
             free = np.flatnonzero(usable & ~reserved)
             held = np.flatnonzero(usable & reserved)
             # Paper 3 §3: the component allocates its own robots on its merged information.
-            got = self.allocate(robots, free, held, cost[robots], self._graph(members, adjacency))
+            got = self.allocate(robots, free, held, cost[robots], self._graph(members, links))
             target[robots] = got
             # Every member now knows the component's new assignments (same period).
-            self.belief_task[np.ix_(members, robots)] = got
-            self.belief_uid[np.ix_(members, robots)] = np.where(
-                got >= 0, uid[np.maximum(got, 0)], -1
-            )
-            eta = self._eta(cost[robots], got, speed[robots], now)
-            self.belief_eta[np.ix_(members, robots)] = eta
+            block = (slice(None), robots) if members.size == n else np.ix_(members, robots)
+            self.belief_task[block] = got
+            self.belief_uid[block] = np.where(got >= 0, uid[np.maximum(got, 0)], -1)
+            self.belief_eta[block] = self._eta(cost[robots], got, speed[robots], now)
 
         actions: dict[str, int] = {}
         for agent in env.agents:
@@ -228,7 +220,11 @@ class DynamicAllocation(Policy):
     def _merge(self, members: np.ndarray) -> None:
         """Multi-hop exchange inside a component: per subject, the newest record wins."""
         subjects = np.arange(self.n)
-        winner = members[np.argmax(self.stamp[members], axis=0)]  # (n,) newest holder per subject
+        if members.size == self.n:  # every robot (perfect communication): rows as one slice
+            winner = np.argmax(self.stamp, axis=0)  # (n,) newest holder per subject
+            members = slice(None)
+        else:
+            winner = members[np.argmax(self.stamp[members], axis=0)]
         for arr in (
             self.stamp,
             self.belief_task,
@@ -240,12 +236,18 @@ class DynamicAllocation(Policy):
         ):
             arr[members] = arr[winner, subjects]
 
-    def _graph(self, members: np.ndarray, adjacency: np.ndarray) -> np.ndarray:
-        """Comm graph among the component's robots still to allocate. Done robots relay: two
-        robots joined through a chain of done robots are neighbours (the relays forward
-        messages within the round), so the graph stays connected."""
-        sub = adjacency[np.ix_(members, members)]
+    def _graph(self, members: np.ndarray, links: np.ndarray | None) -> np.ndarray:
+        """Comm graph among the component's robots still to allocate, from its ``links``
+        (robot index pairs; ``None``: complete). Done robots relay: two robots joined through
+        a chain of done robots are neighbours (the relays forward messages within the round),
+        so the graph stays connected."""
         done = self.done[members]
+        if links is None:  # complete: so is the graph of its live robots, relays or not
+            return ~np.eye(members.size - int(done.sum()), dtype=bool)
+        local = np.searchsorted(members, links)  # members ascending, every end a member
+        sub = np.zeros((members.size, members.size), dtype=bool)
+        sub[local[:, 0], local[:, 1]] = True
+        sub[local[:, 1], local[:, 0]] = True
         if not done.any():
             return sub
         live = ~done
@@ -317,6 +319,31 @@ class DynamicAllocation(Policy):
         robot-task distances; ``adjacency`` the component's comm graph among ``robots``.
         """
         raise NotImplementedError
+
+
+def _split_components(
+    comps: np.ndarray, links: np.ndarray | None
+) -> tuple[list[np.ndarray], list[np.ndarray | None]]:
+    """The robots of each comm component (ascending label, members ascending) and the links
+    inside it (``None`` for every component when ``links`` is: the complete graph), in one
+    sort of the labels and one of the links rather than a pass over every robot per
+    component."""
+    if not comps.size:
+        return [], []
+    order = np.argsort(comps, kind="stable")
+    ordered = comps[order]
+    cuts = np.flatnonzero(ordered[1:] != ordered[:-1]) + 1
+    groups = np.split(order, cuts)
+    if links is None:
+        return groups, [None] * len(groups)
+    pairs = np.asarray(links, dtype=np.int64).reshape(-1, 2)
+    # both ends of a link lie in one component: sort the links by it and cut at the labels
+    by = comps[pairs[:, 0]]
+    sort = np.argsort(by, kind="stable")
+    pairs = pairs[sort]
+    bounds = np.searchsorted(by[sort], ordered[np.r_[0, cuts]]).tolist()
+    ends = bounds[1:] + [len(pairs)]
+    return groups, [pairs[a:b] for a, b in zip(bounds, ends, strict=True)]
 
 
 @register("lexicographic")
