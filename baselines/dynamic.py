@@ -48,9 +48,25 @@ __all__ = ["DynamicAllocation", "Lexicographic", "FCFS", "BertsekasDynamic", "ET
 ETA_SLACK = 2
 
 
+def _records(name: str, doc: str) -> property:
+    """The ``(n, n)`` matrix of one record, holder x subject (made from the shared row when
+    every holder holds the same records; writable)."""
+    return property(lambda self: self._densify()[name], doc=doc)
+
+
 class DynamicAllocation(Policy):
     """Paper 3 §3's dynamic loop: per-robot information records, multi-hop merging inside comm
     components, per-component re-allocation every env step. Subclasses give :meth:`allocate`."""
+
+    # paper 3 §3: the information exchanged -- task assigned, distance travelled, task costs
+    # of the robots met, period of last update -- one record per (holder i, subject r)
+    stamp = _records("stamp", "``(n, n)`` tick of each record (-1: never heard of).")
+    belief_task = _records("belief_task", "``(n, n)`` the subject's task slot (-1: none).")
+    belief_uid = _records("belief_uid", "``(n, n)`` that task's uid (-1: none).")
+    belief_pos = _records("belief_pos", "``(n, n, 2)`` where the subject was then.")
+    belief_distance = _records("belief_distance", "``(n, n)`` the subject's odometry.")
+    belief_eta = _records("belief_eta", "``(n, n)`` tick by which it should reach its task.")
+    belief_done = _records("belief_done", "``(n, n)`` whether it has reached its task.")
 
     preset = "dynamic_assignment"
 
@@ -70,17 +86,24 @@ class DynamicAllocation(Policy):
         self.reach = float(cfg.world.reach) if cfg is not None else 0.0
         # paper 3 §3: the information exchanged -- task assigned, distance travelled, task costs
         # of the robots met, period of last update -- one record per (holder i, subject r).
-        self.stamp = np.full((n, n), -1, dtype=np.int64)
-        self.belief_task = np.full((n, n), -1, dtype=np.int64)
-        self.belief_uid = np.full((n, n), -1, dtype=np.int64)
-        self.belief_pos = np.zeros((n, n, 2))
+        # While every holder's records are the same (one component of every robot, perfect
+        # communication) they are kept once, ``_shared`` (one row per record); otherwise as
+        # ``(n, n)`` matrices, ``_dense``. The matrices (``stamp``, ``belief_task``, ...) read
+        # the same either way.
+        self._dense: dict[str, np.ndarray] | None = None
+        self._shared: dict[str, np.ndarray] | None = {
+            "stamp": np.full(n, -1, dtype=np.int64),
+            "belief_task": np.full(n, -1, dtype=np.int64),
+            "belief_uid": np.full(n, -1, dtype=np.int64),
+            "belief_pos": np.zeros((n, 2)),
+            "belief_distance": np.zeros(n),
+            "belief_eta": np.zeros(n, dtype=np.int64),
+            "belief_done": np.zeros(n, dtype=bool),
+        }
         # per slot: ticks at which its position changed and the positions (for belief costs)
         self._slot_ticks: list[list[int]] = [[] for _ in range(K)]
         self._slot_xy: list[list[tuple[float, float]]] = [[] for _ in range(K)]
         self._slot_last = np.full((K, 2), np.nan)
-        self.belief_distance = np.zeros((n, n))
-        self.belief_eta = np.zeros((n, n), dtype=np.int64)
-        self.belief_done = np.zeros((n, n), dtype=bool)
         self.done = np.zeros(n, dtype=bool)  # what each robot knows of itself
         self.odometry = np.zeros(n)
         self._last_pos = np.array(snap.positions, dtype=float)
@@ -92,16 +115,32 @@ class DynamicAllocation(Policy):
 
     def belief(self, holder: int, subject: int) -> dict[str, Any]:
         """What robot ``holder`` believes of robot ``subject`` (see the module docstring)."""
-        h, s = holder, subject
+        row, s = self._rows(holder), subject
         return {
-            "stamp": int(self.stamp[h, s]),
-            "task": int(self.belief_task[h, s]),
-            "uid": int(self.belief_uid[h, s]),
-            "costs": self._costs_then(self.belief_pos[h, s], int(self.stamp[h, s])),
-            "distance": float(self.belief_distance[h, s]),
-            "eta": int(self.belief_eta[h, s]),
-            "done": bool(self.belief_done[h, s]),
+            "stamp": int(row["stamp"][s]),
+            "task": int(row["belief_task"][s]),
+            "uid": int(row["belief_uid"][s]),
+            "costs": self._costs_then(row["belief_pos"][s], int(row["stamp"][s])),
+            "distance": float(row["belief_distance"][s]),
+            "eta": int(row["belief_eta"][s]),
+            "done": bool(row["belief_done"][s]),
         }
+
+    def _rows(self, holder: int) -> dict[str, np.ndarray]:
+        """Robot ``holder``'s records, one array per record over the subjects."""
+        if self._shared is not None:
+            return self._shared
+        return {name: arr[holder] for name, arr in self._dense.items()}
+
+    def _densify(self) -> dict[str, np.ndarray]:
+        """The records as ``(n, n)`` matrices (every holder's row a copy of the shared one)."""
+        if self._dense is None:
+            n = self.n
+            self._dense = {
+                name: np.repeat(row[None], n, axis=0) for name, row in self._shared.items()
+            }
+            self._shared = None
+        return self._dense
 
     def _costs_then(self, pos: np.ndarray, tick: int) -> np.ndarray:
         """Distances from ``pos`` to every task slot where it was at ``tick`` (an iteration's
@@ -151,19 +190,32 @@ class DynamicAllocation(Policy):
         # Paper 3 §3: each robot refreshes its own record (period of last update = now) ...
         ids = np.arange(n)
         self._note_task_positions(tpos.reshape(K, 2), now)
-        self._write_records(ids, ids, assign, uid, pos, cost, speed, now)
-        self.belief_distance[ids, ids] = self.odometry
-        self.belief_done[ids, ids] = self.done
-
-        # ... and exchanges records multi-hop inside its connected component; for every robot
-        # the newest record among the members wins (paper 3 §3, "most up-to-date information").
         comps = np.asarray(snap.components)
         groups, group_links = _split_components(
             comps, None if snap.comm_range is None else snap.links
         )
-        for members in groups:
-            if members.size > 1:
-                self._merge(members)
+        everyone = len(groups) == 1  # one component of every robot
+        shared = self._shared
+        if everyone and shared is not None and bool((shared["stamp"] < now).all()):
+            # Every holder held the same records, all older than now: each robot's refreshed
+            # own record is the newest of every subject, and the merge (below) is just that.
+            self._write_records(slice(None), ids, assign, uid, pos, cost, speed, now)
+            shared["belief_distance"][:] = self.odometry
+            shared["belief_done"][:] = self.done
+        else:
+            self._densify()
+            self._write_records(ids, ids, assign, uid, pos, cost, speed, now)
+            self.belief_distance[ids, ids] = self.odometry
+            self.belief_done[ids, ids] = self.done
+            # ... and exchanges records multi-hop inside its connected component; for every
+            # robot the newest record among the members wins (paper 3 §3, "most up-to-date
+            # information").
+            for members in groups:
+                if members.size > 1:
+                    self._merge(members)
+            if everyone:  # every holder now holds the same records: keep them once
+                self._shared = {name: arr[0].copy() for name, arr in self._dense.items()}
+                self._dense = None
         known = np.asarray(snap.known, dtype=bool)
 
         target = assign.copy()
@@ -180,10 +232,13 @@ class DynamicAllocation(Policy):
             got = self.allocate(robots, free, held, cost[robots], self._graph(members, links))
             target[robots] = got
             # Every member now knows the component's new assignments (same period).
-            block = (slice(None), robots) if members.size == n else np.ix_(members, robots)
-            self.belief_task[block] = got
-            self.belief_uid[block] = np.where(got >= 0, uid[np.maximum(got, 0)], -1)
-            self.belief_eta[block] = self._eta(cost[robots], got, speed[robots], now)
+            if self._shared is not None:
+                records, block = self._shared, robots
+            else:
+                records, block = self._dense, np.ix_(members, robots)
+            records["belief_task"][block] = got
+            records["belief_uid"][block] = np.where(got >= 0, uid[np.maximum(got, 0)], -1)
+            records["belief_eta"][block] = self._eta(cost[robots], got, speed[robots], now)
 
         actions: dict[str, int] = {}
         for agent in env.agents:
@@ -201,13 +256,19 @@ class DynamicAllocation(Policy):
     # ------------------------------------------------------------------ information
 
     def _write_records(self, holders, subjects, task, uid, pos, cost, speed, now) -> None:
-        self.stamp[holders, subjects] = now
-        self.belief_task[holders, subjects] = task
-        self.belief_uid[holders, subjects] = (
+        """Write the records of ``subjects`` held by ``holders`` (``slice(None)`` with shared
+        records: the one row every robot holds)."""
+        if isinstance(holders, slice):
+            records, at = self._shared, subjects
+        else:
+            records, at = self._dense, (holders, subjects)
+        records["stamp"][at] = now
+        records["belief_task"][at] = task
+        records["belief_uid"][at] = (
             np.where(task >= 0, uid[np.maximum(task, 0)], -1) if self.K else -1
         )
-        self.belief_pos[holders, subjects] = pos  # the costs ``cost`` were measured from here
-        self.belief_eta[holders, subjects] = self._eta(cost, task, speed, now)
+        records["belief_pos"][at] = pos  # the costs ``cost`` were measured from here
+        records["belief_eta"][at] = self._eta(cost, task, speed, now)
 
     def _eta(self, cost: np.ndarray, task: np.ndarray, speed: np.ndarray, now: int) -> np.ndarray:
         """Tick by which each robot should reach ``task`` from ``cost`` at ``speed``."""
@@ -267,19 +328,19 @@ class DynamicAllocation(Policy):
         reserved = np.zeros(self.K, dtype=bool)
         if not self.K:
             return reserved
-        view = members[0]  # after the merge every member holds the same records
+        row = self._rows(members[0])  # after the merge every member holds the same records
         absent = np.ones(self.n, dtype=bool)
         absent[members] = False
-        task = self.belief_task[view]
+        task = row["belief_task"]
         safe = np.maximum(task, 0)
         valid = (
             absent
-            & (self.stamp[view] >= 0)
-            & ~self.belief_done[view]
+            & (row["stamp"] >= 0)
+            & ~row["belief_done"]
             & (task >= 0)
             & active[safe]
-            & (uid[safe] == self.belief_uid[view])
-            & (now <= self.belief_eta[view])
+            & (uid[safe] == row["belief_uid"])
+            & (now <= row["belief_eta"])
         )
         reserved[task[valid]] = True
         return reserved
