@@ -77,7 +77,11 @@ class _MaxConsensus:
     the lowest winner index holding it. Agents that hear everyone take the column maxima; the
     others reduce over their neighbours (memory O(links · K))."""
 
-    def __init__(self, adj: np.ndarray) -> None:
+    def __init__(self, adj: np.ndarray, complete: bool = False) -> None:
+        if complete:  # everyone hears everyone (``_complete``)
+            self.full = np.arange(adj.shape[0])
+            self.partial = self.nbr = self.starts = self.counts = np.zeros(0, dtype=np.intp)
+            return
         closed = adj | np.eye(adj.shape[0], dtype=bool)
         everyone = closed.all(axis=1)
         self.full = np.flatnonzero(everyone)
@@ -110,6 +114,13 @@ def round_bound(adjacency: ArrayLike, n_tasks: int) -> int:
     if n == 0 or n_tasks == 0:
         return 0
     return min(n, n_tasks) * max(_diameter(adj & ~np.eye(n, dtype=bool)), 1)
+
+
+def _complete(adj: np.ndarray) -> bool:
+    """Whether every pair of distinct agents is linked (the diagonal ignored), by counting:
+    no ``(n, n)`` temporary."""
+    n = adj.shape[0]
+    return np.count_nonzero(adj) - np.count_nonzero(adj.diagonal()) == n * (n - 1)
 
 
 def _diameter(adj: np.ndarray) -> int:
@@ -157,11 +168,14 @@ def cbaa(scores: ArrayLike, adjacency: ArrayLike, max_rounds: int | None = None)
     adj = np.asarray(adjacency).astype(bool)
     if adj.shape != (n, n):
         raise ValueError(f"adjacency must have shape {(n, n)}, got {adj.shape}")
-    if not np.array_equal(adj, adj.T):
+    complete = _complete(adj)  # a complete graph is symmetric
+    if not complete and not np.array_equal(adj, adj.T):
         raise ValueError("adjacency must be symmetric (undirected communication graph)")
-    consensus = _MaxConsensus(adj)
+    consensus = _MaxConsensus(adj, complete)
     if max_rounds is None:
-        max_rounds = 2 * (round_bound(adj, K) + 1)
+        # round_bound: a complete graph has diameter 1 (0 for one agent, counted as 1)
+        bound = min(n, K) if complete and n and K else round_bound(adj, K)
+        max_rounds = 2 * (bound + 1)
     ids = np.arange(n, dtype=np.int64)
     task = np.full(n, -1, dtype=np.int64)
     y = np.full((n, K), -np.inf)
