@@ -384,3 +384,36 @@ def test_information_state_fits_in_memory_at_a_thousand_robots_and_tasks():
     )
     assert out.returncode == 0, out.stderr[-2000:]
     assert "costs (1000,)" in out.stdout
+
+
+@pytest.mark.parametrize(
+    ("name", "comm_range"), [("bertsekas", None), ("cbaa", None), ("fcfs", 3.5)]
+)
+def test_shared_records_match_the_matrices(name: str, comm_range: float | None) -> None:
+    """Records kept once while every robot is in one component make the same decisions and
+    read as the same matrices as records kept as ``(n, n)`` matrices every iteration."""
+    n = 12
+    envs = [make_env(n, comm_range) for _ in range(2)]
+    fast, dense = baselines.make(name), baselines.make(name)
+    for env, pol in zip(envs, (fast, dense), strict=True):
+        env.reset(seed=3)
+        pol.reset(env)
+    shared_steps = 0
+    fields = ("stamp", "belief_task", "belief_uid", "belief_pos", "belief_distance")
+    fields += ("belief_eta", "belief_done")
+    while envs[0].agents:
+        dense._densify()  # the matrices, whatever the last iteration kept
+        a, b = fast.act(envs[0]), dense.act(envs[1])
+        assert a == b
+        shared_steps += fast._shared is not None
+        for f in fields:
+            assert np.array_equal(getattr(fast, f), getattr(dense, f)), f
+        # reading the matrices turned ``fast``'s records into matrices; share them again when
+        # every holder holds the same row, as an iteration over one component leaves them
+        d = fast._dense
+        if all((arr == arr[:1]).all() for arr in d.values()):
+            fast._shared = {f: arr[0].copy() for f, arr in d.items()}
+            fast._dense = None
+        for env, acts in zip(envs, (a, b), strict=True):
+            env.step(acts)
+    assert shared_steps > 5, shared_steps
