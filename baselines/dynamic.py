@@ -48,9 +48,25 @@ __all__ = ["DynamicAllocation", "Lexicographic", "FCFS", "BertsekasDynamic", "ET
 ETA_SLACK = 2
 
 
+def _records(name: str, doc: str) -> property:
+    """The ``(n, n)`` matrix of one record, holder x subject (made from the shared row when
+    every holder holds the same records; writable)."""
+    return property(lambda self: self._densify()[name], doc=doc)
+
+
 class DynamicAllocation(Policy):
     """Paper 3 §3's dynamic loop: per-robot information records, multi-hop merging inside comm
     components, per-component re-allocation every env step. Subclasses give :meth:`allocate`."""
+
+    # paper 3 §3: the information exchanged -- task assigned, distance travelled, task costs
+    # of the robots met, period of last update -- one record per (holder i, subject r)
+    stamp = _records("stamp", "``(n, n)`` tick of each record (-1: never heard of).")
+    belief_task = _records("belief_task", "``(n, n)`` the subject's task slot (-1: none).")
+    belief_uid = _records("belief_uid", "``(n, n)`` that task's uid (-1: none).")
+    belief_pos = _records("belief_pos", "``(n, n, 2)`` where the subject was then.")
+    belief_distance = _records("belief_distance", "``(n, n)`` the subject's odometry.")
+    belief_eta = _records("belief_eta", "``(n, n)`` tick by which it should reach its task.")
+    belief_done = _records("belief_done", "``(n, n)`` whether it has reached its task.")
 
     preset = "dynamic_assignment"
 
@@ -70,17 +86,24 @@ class DynamicAllocation(Policy):
         self.reach = float(cfg.world.reach) if cfg is not None else 0.0
         # paper 3 §3: the information exchanged -- task assigned, distance travelled, task costs
         # of the robots met, period of last update -- one record per (holder i, subject r).
-        self.stamp = np.full((n, n), -1, dtype=np.int64)
-        self.belief_task = np.full((n, n), -1, dtype=np.int64)
-        self.belief_uid = np.full((n, n), -1, dtype=np.int64)
-        self.belief_pos = np.zeros((n, n, 2))
+        # While every holder's records are the same (one component of every robot, perfect
+        # communication) they are kept once, ``_shared`` (one row per record); otherwise as
+        # ``(n, n)`` matrices, ``_dense``. The matrices (``stamp``, ``belief_task``, ...) read
+        # the same either way.
+        self._dense: dict[str, np.ndarray] | None = None
+        self._shared: dict[str, np.ndarray] | None = {
+            "stamp": np.full(n, -1, dtype=np.int64),
+            "belief_task": np.full(n, -1, dtype=np.int64),
+            "belief_uid": np.full(n, -1, dtype=np.int64),
+            "belief_pos": np.zeros((n, 2)),
+            "belief_distance": np.zeros(n),
+            "belief_eta": np.zeros(n, dtype=np.int64),
+            "belief_done": np.zeros(n, dtype=bool),
+        }
         # per slot: ticks at which its position changed and the positions (for belief costs)
         self._slot_ticks: list[list[int]] = [[] for _ in range(K)]
         self._slot_xy: list[list[tuple[float, float]]] = [[] for _ in range(K)]
         self._slot_last = np.full((K, 2), np.nan)
-        self.belief_distance = np.zeros((n, n))
-        self.belief_eta = np.zeros((n, n), dtype=np.int64)
-        self.belief_done = np.zeros((n, n), dtype=bool)
         self.done = np.zeros(n, dtype=bool)  # what each robot knows of itself
         self.odometry = np.zeros(n)
         self._last_pos = np.array(snap.positions, dtype=float)
@@ -92,16 +115,32 @@ class DynamicAllocation(Policy):
 
     def belief(self, holder: int, subject: int) -> dict[str, Any]:
         """What robot ``holder`` believes of robot ``subject`` (see the module docstring)."""
-        h, s = holder, subject
+        row, s = self._rows(holder), subject
         return {
-            "stamp": int(self.stamp[h, s]),
-            "task": int(self.belief_task[h, s]),
-            "uid": int(self.belief_uid[h, s]),
-            "costs": self._costs_then(self.belief_pos[h, s], int(self.stamp[h, s])),
-            "distance": float(self.belief_distance[h, s]),
-            "eta": int(self.belief_eta[h, s]),
-            "done": bool(self.belief_done[h, s]),
+            "stamp": int(row["stamp"][s]),
+            "task": int(row["belief_task"][s]),
+            "uid": int(row["belief_uid"][s]),
+            "costs": self._costs_then(row["belief_pos"][s], int(row["stamp"][s])),
+            "distance": float(row["belief_distance"][s]),
+            "eta": int(row["belief_eta"][s]),
+            "done": bool(row["belief_done"][s]),
         }
+
+    def _rows(self, holder: int) -> dict[str, np.ndarray]:
+        """Robot ``holder``'s records, one array per record over the subjects."""
+        if self._shared is not None:
+            return self._shared
+        return {name: arr[holder] for name, arr in self._dense.items()}
+
+    def _densify(self) -> dict[str, np.ndarray]:
+        """The records as ``(n, n)`` matrices (every holder's row a copy of the shared one)."""
+        if self._dense is None:
+            n = self.n
+            self._dense = {
+                name: np.repeat(row[None], n, axis=0) for name, row in self._shared.items()
+            }
+            self._shared = None
+        return self._dense
 
     def _costs_then(self, pos: np.ndarray, tick: int) -> np.ndarray:
         """Distances from ``pos`` to every task slot where it was at ``tick`` (an iteration's
@@ -151,30 +190,37 @@ class DynamicAllocation(Policy):
         # Paper 3 §3: each robot refreshes its own record (period of last update = now) ...
         ids = np.arange(n)
         self._note_task_positions(tpos.reshape(K, 2), now)
-        self._write_records(ids, ids, assign, uid, pos, cost, speed, now)
-        self.belief_distance[ids, ids] = self.odometry
-        self.belief_done[ids, ids] = self.done
-
-        # ... and exchanges records multi-hop inside its connected component; for every robot
-        # the newest record among the members wins (paper 3 §3, "most up-to-date information").
         comps = np.asarray(snap.components)
-        groups = [np.flatnonzero(comps == c) for c in np.unique(comps)]
-        for members in groups:
-            if members.size > 1:
-                self._merge(members)
-
-        if snap.comm_range is None:  # perfect communication: complete graph
-            adjacency = ~np.eye(n, dtype=bool)
+        groups, group_links = _split_components(
+            comps, None if snap.comm_range is None else snap.links
+        )
+        everyone = len(groups) == 1  # one component of every robot
+        shared = self._shared
+        if everyone and shared is not None and bool((shared["stamp"] < now).all()):
+            # Every holder held the same records, all older than now: each robot's refreshed
+            # own record is the newest of every subject, and the merge (below) is just that.
+            self._write_records(slice(None), ids, assign, uid, pos, cost, speed, now)
+            shared["belief_distance"][:] = self.odometry
+            shared["belief_done"][:] = self.done
         else:
-            adjacency = np.zeros((n, n), dtype=bool)
-            links = np.asarray(snap.links, dtype=np.int64).reshape(-1, 2)
-            adjacency[links[:, 0], links[:, 1]] = True
-            adjacency[links[:, 1], links[:, 0]] = True
+            self._densify()
+            self._write_records(ids, ids, assign, uid, pos, cost, speed, now)
+            self.belief_distance[ids, ids] = self.odometry
+            self.belief_done[ids, ids] = self.done
+            # ... and exchanges records multi-hop inside its connected component; for every
+            # robot the newest record among the members wins (paper 3 §3, "most up-to-date
+            # information").
+            for members in groups:
+                if members.size > 1:
+                    self._merge(members)
+            if everyone:  # every holder now holds the same records: keep them once
+                self._shared = {name: arr[0].copy() for name, arr in self._dense.items()}
+                self._dense = None
         known = np.asarray(snap.known, dtype=bool)
 
         target = assign.copy()
         self.last_rounds = 0
-        for members in groups:
+        for members, links in zip(groups, group_links, strict=True):
             robots = members[~self.done[members]]
             if not robots.size:
                 continue
@@ -183,15 +229,16 @@ class DynamicAllocation(Policy):
             free = np.flatnonzero(usable & ~reserved)
             held = np.flatnonzero(usable & reserved)
             # Paper 3 §3: the component allocates its own robots on its merged information.
-            got = self.allocate(robots, free, held, cost[robots], self._graph(members, adjacency))
+            got = self.allocate(robots, free, held, cost[robots], self._graph(members, links))
             target[robots] = got
             # Every member now knows the component's new assignments (same period).
-            self.belief_task[np.ix_(members, robots)] = got
-            self.belief_uid[np.ix_(members, robots)] = np.where(
-                got >= 0, uid[np.maximum(got, 0)], -1
-            )
-            eta = self._eta(cost[robots], got, speed[robots], now)
-            self.belief_eta[np.ix_(members, robots)] = eta
+            if self._shared is not None:
+                records, block = self._shared, robots
+            else:
+                records, block = self._dense, np.ix_(members, robots)
+            records["belief_task"][block] = got
+            records["belief_uid"][block] = np.where(got >= 0, uid[np.maximum(got, 0)], -1)
+            records["belief_eta"][block] = self._eta(cost[robots], got, speed[robots], now)
 
         actions: dict[str, int] = {}
         for agent in env.agents:
@@ -209,13 +256,19 @@ class DynamicAllocation(Policy):
     # ------------------------------------------------------------------ information
 
     def _write_records(self, holders, subjects, task, uid, pos, cost, speed, now) -> None:
-        self.stamp[holders, subjects] = now
-        self.belief_task[holders, subjects] = task
-        self.belief_uid[holders, subjects] = (
+        """Write the records of ``subjects`` held by ``holders`` (``slice(None)`` with shared
+        records: the one row every robot holds)."""
+        if isinstance(holders, slice):
+            records, at = self._shared, subjects
+        else:
+            records, at = self._dense, (holders, subjects)
+        records["stamp"][at] = now
+        records["belief_task"][at] = task
+        records["belief_uid"][at] = (
             np.where(task >= 0, uid[np.maximum(task, 0)], -1) if self.K else -1
         )
-        self.belief_pos[holders, subjects] = pos  # the costs ``cost`` were measured from here
-        self.belief_eta[holders, subjects] = self._eta(cost, task, speed, now)
+        records["belief_pos"][at] = pos  # the costs ``cost`` were measured from here
+        records["belief_eta"][at] = self._eta(cost, task, speed, now)
 
     def _eta(self, cost: np.ndarray, task: np.ndarray, speed: np.ndarray, now: int) -> np.ndarray:
         """Tick by which each robot should reach ``task`` from ``cost`` at ``speed``."""
@@ -228,7 +281,11 @@ class DynamicAllocation(Policy):
     def _merge(self, members: np.ndarray) -> None:
         """Multi-hop exchange inside a component: per subject, the newest record wins."""
         subjects = np.arange(self.n)
-        winner = members[np.argmax(self.stamp[members], axis=0)]  # (n,) newest holder per subject
+        if members.size == self.n:  # every robot (perfect communication): rows as one slice
+            winner = np.argmax(self.stamp, axis=0)  # (n,) newest holder per subject
+            members = slice(None)
+        else:
+            winner = members[np.argmax(self.stamp[members], axis=0)]
         for arr in (
             self.stamp,
             self.belief_task,
@@ -240,12 +297,18 @@ class DynamicAllocation(Policy):
         ):
             arr[members] = arr[winner, subjects]
 
-    def _graph(self, members: np.ndarray, adjacency: np.ndarray) -> np.ndarray:
-        """Comm graph among the component's robots still to allocate. Done robots relay: two
-        robots joined through a chain of done robots are neighbours (the relays forward
-        messages within the round), so the graph stays connected."""
-        sub = adjacency[np.ix_(members, members)]
+    def _graph(self, members: np.ndarray, links: np.ndarray | None) -> np.ndarray:
+        """Comm graph among the component's robots still to allocate, from its ``links``
+        (robot index pairs; ``None``: complete). Done robots relay: two robots joined through
+        a chain of done robots are neighbours (the relays forward messages within the round),
+        so the graph stays connected."""
         done = self.done[members]
+        if links is None:  # complete: so is the graph of its live robots, relays or not
+            return ~np.eye(members.size - int(done.sum()), dtype=bool)
+        local = np.searchsorted(members, links)  # members ascending, every end a member
+        sub = np.zeros((members.size, members.size), dtype=bool)
+        sub[local[:, 0], local[:, 1]] = True
+        sub[local[:, 1], local[:, 0]] = True
         if not done.any():
             return sub
         live = ~done
@@ -265,19 +328,19 @@ class DynamicAllocation(Policy):
         reserved = np.zeros(self.K, dtype=bool)
         if not self.K:
             return reserved
-        view = members[0]  # after the merge every member holds the same records
+        row = self._rows(members[0])  # after the merge every member holds the same records
         absent = np.ones(self.n, dtype=bool)
         absent[members] = False
-        task = self.belief_task[view]
+        task = row["belief_task"]
         safe = np.maximum(task, 0)
         valid = (
             absent
-            & (self.stamp[view] >= 0)
-            & ~self.belief_done[view]
+            & (row["stamp"] >= 0)
+            & ~row["belief_done"]
             & (task >= 0)
             & active[safe]
-            & (uid[safe] == self.belief_uid[view])
-            & (now <= self.belief_eta[view])
+            & (uid[safe] == row["belief_uid"])
+            & (now <= row["belief_eta"])
         )
         reserved[task[valid]] = True
         return reserved
@@ -317,6 +380,31 @@ class DynamicAllocation(Policy):
         robot-task distances; ``adjacency`` the component's comm graph among ``robots``.
         """
         raise NotImplementedError
+
+
+def _split_components(
+    comps: np.ndarray, links: np.ndarray | None
+) -> tuple[list[np.ndarray], list[np.ndarray | None]]:
+    """The robots of each comm component (ascending label, members ascending) and the links
+    inside it (``None`` for every component when ``links`` is: the complete graph), in one
+    sort of the labels and one of the links rather than a pass over every robot per
+    component."""
+    if not comps.size:
+        return [], []
+    order = np.argsort(comps, kind="stable")
+    ordered = comps[order]
+    cuts = np.flatnonzero(ordered[1:] != ordered[:-1]) + 1
+    groups = np.split(order, cuts)
+    if links is None:
+        return groups, [None] * len(groups)
+    pairs = np.asarray(links, dtype=np.int64).reshape(-1, 2)
+    # both ends of a link lie in one component: sort the links by it and cut at the labels
+    by = comps[pairs[:, 0]]
+    sort = np.argsort(by, kind="stable")
+    pairs = pairs[sort]
+    bounds = np.searchsorted(by[sort], ordered[np.r_[0, cuts]]).tolist()
+    ends = bounds[1:] + [len(pairs)]
+    return groups, [pairs[a:b] for a, b in zip(bounds, ends, strict=True)]
 
 
 @register("lexicographic")
