@@ -79,7 +79,7 @@ def _frame(order=None) -> pd.DataFrame:
 
 
 def _paired_rows(text: str) -> list[list[str]]:
-    section = text.split("## Paired differences")[1]
+    section = text.split("## Paired differences")[1].split("\n## ")[0]  # up to the next one
     return [
         [c.strip() for c in ln.strip("|").split("|")]
         for ln in section.splitlines()
