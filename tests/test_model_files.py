@@ -274,7 +274,10 @@ def _meta(**changes):
     "meta, words",
     [
         (_meta(shape__mode=KeyError), "shape.mode: required key is missing"),
-        (_meta(shape__mode="vote"), "shape.mode = 'vote': unknown mode; allowed: bid, task, utility"),
+        (
+            _meta(shape__mode="vote"),
+            "shape.mode = 'vote': unknown mode; allowed: bid, task, utility",
+        ),
         (_meta(shape__K="3"), "shape.K = '3': "),
         (_meta(shape__robots=True), "shape.robots = True: "),
         (_meta(shape__observation_size=53.0), "shape.observation_size = 53.0: "),
