@@ -174,7 +174,7 @@ def cbaa(scores: ArrayLike, adjacency: ArrayLike, max_rounds: int | None = None)
     consensus = _MaxConsensus(adj, complete)
     if max_rounds is None:
         # round_bound: a complete graph has diameter 1 (0 for one agent, counted as 1)
-        bound = min(n, K) if complete and n and K else round_bound(adj, K)
+        bound: int = min(n, K) if complete and n and K else round_bound(adj, K)
         max_rounds = 2 * (bound + 1)
     ids = np.arange(n, dtype=np.int64)
     task = np.full(n, -1, dtype=np.int64)

@@ -29,7 +29,7 @@ from __future__ import annotations
 import heapq
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Annotated, Any
+from typing import Annotated, Any, cast
 
 import numpy as np
 from pydantic import Field
@@ -323,7 +323,8 @@ class LeaderAuction(Policy):
                                 ranking[g.slot] = order
                             bidders = order[eligible[order]]
                             assert bidders[0] == first, "the first bidder heads the ranking"
-                            rest = bidders[1:].tolist()
+                            ranked: list[int] = bidders[1:].tolist()
+                            rest = ranked
                         if taken > len(rest):
                             break
                         i = rest[taken - 1]
@@ -356,12 +357,16 @@ class LeaderAuction(Policy):
             led[g.slot] = True
         # a task it knows now and did not know at the last decision, within sensor range,
         # open and unled
-        found = (
-            np.asarray(snap.known, dtype=bool)
-            & ~np.asarray(self._known, dtype=bool)
-            & (self._dist <= snap.sensor_range)
-            & (self._openv & ~led)[None, :]
-        ).any(axis=1)
+        # (the stubs type a reduction over an axis as a scalar or an array: here an array)
+        found = cast(
+            np.ndarray,
+            (
+                np.asarray(snap.known, dtype=bool)
+                & ~np.asarray(self._known, dtype=bool)
+                & (self._dist <= snap.sensor_range)
+                & (self._openv & ~led)[None, :]
+            ).any(axis=1),
+        )
         for robot, uid in list(self.group_of.items()):
             g = self.groups.get(uid)
             if g is None or robot == g.leader:

@@ -130,15 +130,16 @@ class DynamicAllocation(Policy):
         """Robot ``holder``'s records, one array per record over the subjects."""
         if self._shared is not None:
             return self._shared
-        return {name: arr[holder] for name, arr in self._dense.items()}
+        dense = self._dense
+        assert dense is not None, "the records are held shared or dense"
+        return {name: arr[holder] for name, arr in dense.items()}
 
     def _densify(self) -> dict[str, np.ndarray]:
         """The records as ``(n, n)`` matrices (every holder's row a copy of the shared one)."""
         if self._dense is None:
-            n = self.n
-            self._dense = {
-                name: np.repeat(row[None], n, axis=0) for name, row in self._shared.items()
-            }
+            n, shared = self.n, self._shared
+            assert shared is not None, "the records are held shared or dense"
+            self._dense = {name: np.repeat(row[None], n, axis=0) for name, row in shared.items()}
             self._shared = None
         return self._dense
 
@@ -214,7 +215,9 @@ class DynamicAllocation(Policy):
                 if members.size > 1:
                     self._merge(members)
             if everyone:  # every holder now holds the same records: keep them once
-                self._shared = {name: arr[0].copy() for name, arr in self._dense.items()}
+                dense = self._dense
+                assert dense is not None, "densified above"
+                self._shared = {name: arr[0].copy() for name, arr in dense.items()}
                 self._dense = None
         known = np.asarray(snap.known, dtype=bool)
 
@@ -235,6 +238,7 @@ class DynamicAllocation(Policy):
             if self._shared is not None:
                 records, block = self._shared, robots
             else:
+                assert self._dense is not None, "the records are held shared or dense"
                 records, block = self._dense, np.ix_(members, robots)
             records["belief_task"][block] = got
             records["belief_uid"][block] = np.where(got >= 0, uid[np.maximum(got, 0)], -1)
@@ -259,8 +263,10 @@ class DynamicAllocation(Policy):
         """Write the records of ``subjects`` held by ``holders`` (``slice(None)`` with shared
         records: the one row every robot holds)."""
         if isinstance(holders, slice):
+            assert self._shared is not None, "a slice of holders: the records are shared"
             records, at = self._shared, subjects
         else:
+            assert self._dense is not None, "holders by index: the records are dense"
             records, at = self._dense, (holders, subjects)
         records["stamp"][at] = now
         records["belief_task"][at] = task
@@ -283,8 +289,9 @@ class DynamicAllocation(Policy):
         subjects = np.arange(self.n)
         if members.size == self.n:  # every robot (perfect communication): rows as one slice
             winner = np.argmax(self.stamp, axis=0)  # (n,) newest holder per subject
-            members = slice(None)
+            rows: np.ndarray | slice = slice(None)
         else:
+            rows = members
             winner = members[np.argmax(self.stamp[members], axis=0)]
         for arr in (
             self.stamp,
@@ -295,7 +302,7 @@ class DynamicAllocation(Policy):
             self.belief_done,
             self.belief_pos,
         ):
-            arr[members] = arr[winner, subjects]
+            arr[rows] = arr[winner, subjects]
 
     def _graph(self, members: np.ndarray, links: np.ndarray | None) -> np.ndarray:
         """Comm graph among the component's robots still to allocate, from its ``links``

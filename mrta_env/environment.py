@@ -406,7 +406,9 @@ class MRTAParallelEnv(ParallelEnv):
     # ------------------------------------------------------------------ observations
 
     def _observations(self) -> dict[str, Any]:
-        obs, mask, self._delivered_now = self.world.observations(self.M)
+        world = self.world
+        assert world is not None, "observations before reset()"
+        obs, mask, self._delivered_now = world.observations(self.M)
         self._mask = mask  # private: step() validates against it
         mask = self._public_mask = mask.copy()  # handed out: clients may edit it
         # the live agents are every agent (rows in order) or, after the end, none

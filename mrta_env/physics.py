@@ -187,8 +187,9 @@ class Physics:
         tick, and at 10 robots its attribute look-ups weigh against the physics itself): the
         velocities in, ``substeps`` calls of ``space.step``, the positions out, as
         :meth:`step` does them."""
-        io, dt, substeps = self.io, self.dt, self._substeps
-        space_step = self.space.step
+        io, space, dt, substeps = self.io, self.space, self.dt, self._substeps
+        assert io is not None and space is not None, "_bound_step() before build()"
+        space_step = space.step
         write, read = io.write, io.read
         if write == io._fast_write and read == io._fast_read:
             each, cspace = io._each, io._cspace

@@ -75,7 +75,7 @@ import multiprocessing
 import os
 import traceback
 from collections.abc import Callable, Sequence
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, cast
 
 import cloudpickle
 import gymnasium
@@ -411,7 +411,8 @@ class VectorEnv:
     def _batch_results(self, fresh: dict[int, tuple], stepped: bool) -> tuple:
         for e, r in fresh.items():
             self._results[e] = r
-        res = self._results
+        # every copy has reported by now (reset fills them all, and a step's copies replace theirs)
+        res = cast(list[tuple], self._results)
         first = res[0]
         if isinstance(first[0], dict):
             obs: Any = {k: np.stack([r[0][k] for r in res]) for k in first[0]}
@@ -480,7 +481,9 @@ class VectorEnv:
         if self._masks is None:
             if not self._discrete:
                 raise RuntimeError("the env's actions are not discrete: it has no action masks")
-            return np.ones((self.num_envs, self.n, int(self.single_action_space.n)), bool)
+            space = self.single_action_space
+            assert isinstance(space, spaces.Discrete)
+            return np.ones((self.num_envs, self.n, int(space.n)), bool)
         return self._masks
 
     def call(self, name: str, *args: Any, indices: Sequence[int] | None = None, **kwargs) -> list:
@@ -590,7 +593,9 @@ class VectorEnv:
 
     def _check_actions(self, actions: Any) -> np.ndarray:
         acts = np.asarray(actions)
-        want = (self.num_envs, self.n, *self.single_action_space.shape)
+        shape = self.single_action_space.shape
+        assert shape is not None, "the action space has a shape (Discrete or Box)"
+        want = (self.num_envs, self.n, *shape)
         if acts.shape != want:
             raise ValueError(
                 f"actions: shape {acts.shape} given, {want} expected (copies x agents"
@@ -598,9 +603,11 @@ class VectorEnv:
             )
         if self._discrete:
             if acts.dtype.kind not in "iu":
+                space = self.single_action_space
+                assert isinstance(space, spaces.Discrete)
                 raise ValueError(
                     f"actions: dtype {acts.dtype} given; actions are integers in "
-                    f"0 .. {int(self.single_action_space.n) - 1}"
+                    f"0 .. {int(space.n) - 1}"
                 )
         elif acts.dtype.kind not in "fiu":
             raise ValueError(f"actions: dtype {acts.dtype} given; numbers expected")

@@ -19,7 +19,8 @@ from __future__ import annotations
 import copy
 import dataclasses
 import math
-from typing import TYPE_CHECKING
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -42,7 +43,7 @@ if TYPE_CHECKING:
     import pymunk
 
 
-def _compiled_tick(args: tuple) -> object:
+def _compiled_tick(args: tuple) -> Callable[..., Any]:
     """:func:`mrta_env.kernel.tick` compiled for the types of ``args``, to be called without
     numba's dispatcher, which resolves the types of all 15 arguments on every call (about
     0.4 µs of the 11 µs a tick takes at 10 robots, ``mrta bench``). A world's arrays keep
@@ -56,10 +57,10 @@ def _compiled_tick(args: tuple) -> object:
 
 
 #: the compiled entry points of the between-tick helpers (:func:`_entry`), by function
-_ENTRIES: dict = {}
+_ENTRIES: dict[Callable[..., Any], Callable[..., Any]] = {}
 
 
-def _entry(fn: object, args: tuple) -> object:
+def _entry(fn: Callable[..., Any], args: tuple) -> Callable[..., Any]:
     """``fn`` (a numba function of :mod:`mrta_env.kernel` or :mod:`mrta_env.observe`)
     compiled for the types of ``args``, to be called without numba's dispatcher (about
     0.2 µs a call, where the helpers themselves cost less). Only for helpers the world calls
@@ -316,7 +317,7 @@ class World:
         records of finished tasks and the (frozen) scenario never change, so the copy shares
         them."""
         state = {k: v for k, v in self.__dict__.items() if k not in _NOT_CHECKPOINTED}
-        memo = {id(r): r for r in self.task_records}
+        memo: dict[int, object] = {id(r): r for r in self.task_records}
         memo[id(self.cfg)] = self.cfg  # frozen: shared, not copied (a restore copies it)
         self._checkpoint = copy.deepcopy(state, memo)
         self._log = []

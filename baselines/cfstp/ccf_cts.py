@@ -25,13 +25,13 @@ def cluster_allocate(p: CFProblem, order: str = "deadline") -> dict[int, int]:
     if open_ and free.size:
         slots = np.array([t.slot for t in open_])
         due = np.array([t.deadline for t in open_], dtype=float)
-        taken = np.array([bool(t.members) for t in open_])
+        allocated = np.array([bool(t.members) for t in open_])
         arr = p.arrival[np.ix_(free, slots)]
         # reachable before the deadline (an unknown task's inf arrival never is)
         cand = p.now + arr <= due[None, :]
         # the least key (allocated?, deadline, arrival, slot) for CTS, (allocated?, arrival,
         # deadline, slot) for CCF, one key at a time over each agent's candidates
-        keys = [taken, due, arr] if order == "deadline" else [taken, arr, due]
+        keys = [allocated, due, arr] if order == "deadline" else [allocated, arr, due]
         for key in keys:
             key = np.broadcast_to(key, cand.shape)
             least = np.where(cand, key, np.inf).min(axis=1, keepdims=True)

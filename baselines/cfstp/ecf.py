@@ -14,7 +14,7 @@ from baselines.cfstp.problem import CFProblem, CFTask, CoalitionValue, _finish
 def ecf_coalition(
     p: CFProblem,
     task: CFTask,
-    agents: Sequence[int] | None = None,
+    agents: Sequence[int] | np.ndarray | None = None,
     arrival: np.ndarray | None = None,
     start: float = 0.0,
     max_candidates: int | None = None,

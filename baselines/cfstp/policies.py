@@ -129,7 +129,7 @@ class CFSTPPolicy(Policy):
         free = np.asarray(p.free, dtype=np.int64)
         if not late or not free.size:
             return {}
-        arr = p.arrival[np.ix_(free, late)]
+        arr = p.arrival[np.ix_(free, np.asarray(late, dtype=np.intp))]
         first = arr.argmin(axis=1)  # the earliest reached, ties to the lowest slot
         reach = np.isfinite(arr[np.arange(free.size), first])
         return {int(a): late[j] for a, j in zip(free[reach], first[reach].tolist(), strict=True)}

@@ -63,8 +63,8 @@ class CFProblem:
 
 
 def completion_time(
-    members: Sequence[int], arrivals: Sequence[float], slot: int, workload: float,
-    value: CoalitionValue,
+    members: Sequence[int] | np.ndarray, arrivals: Sequence[float] | np.ndarray,
+    slot: int, workload: float, value: CoalitionValue,
 ) -> float:  # fmt: skip
     """Ticks from now until ``members`` (arriving after ``arrivals`` ticks) finish ``workload``
     at ``slot``: between consecutive arrivals the agents already there work at their coalition
