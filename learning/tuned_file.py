@@ -10,10 +10,11 @@ parameters the policy would refuse is refused on reading, naming ``params.<param
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import Field, model_validator
+from pydantic import BeforeValidator, Field, model_validator
 
 from mrta_env.config_errors import ConfigError, FieldErrors, validate
 from mrta_env.schema import Flag, Real, StrictModel, Whole
@@ -52,6 +53,24 @@ class Heldout(StrictModel):
     difference: Difference
 
 
+def _sampled(value: Any) -> Any:
+    """A sampled value: a finite number, or a categorical choice (true/false or a word)."""
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, str):
+        if not value or len(value) > 200:
+            raise ValueError("a categorical choice is a word of 1 to 200 characters")
+        return value
+    if not isinstance(value, int | float) or not math.isfinite(float(value)):
+        raise ValueError(
+            "must be a finite number (not nan or inf), or a categorical choice (true/false, a word)"
+        )
+    return float(value)
+
+
+_Sampled = Annotated[Any, BeforeValidator(_sampled)]
+
+
 class TunedFile(StrictModel):
     """One ``tuned.yaml`` (see the module docstring)."""
 
@@ -69,7 +88,8 @@ class TunedFile(StrictModel):
     objective: _Text
     scenario: _Text
     overrides: Annotated[dict[_Name, Any], Field(max_length=1000)] = {}
-    values: Annotated[dict[_Name, Real], Field(max_length=1000)]
+    values: Annotated[dict[_Name, _Sampled], Field(max_length=1000)]
+    """The best trial's sampled values: numbers, or the choices of categorical parameters."""
     trials_finished: _Count
     heldout_seeds: Annotated[list[_Seed], Field(min_length=1, max_length=10_000)]
     heldout: Heldout

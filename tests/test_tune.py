@@ -144,6 +144,9 @@ def test_a_cfstp_study_records_its_choices_and_model(tmp_path):
     written = yaml.safe_load((out / RESULT_FILE).read_text())
     assert isinstance(written["values"]["serve_late"], bool)
     assert isinstance(written["values"]["improved"], bool)
+    from learning.tuned_file import read_tuned
+
+    assert read_tuned(out / RESULT_FILE).values["serve_late"] is written["values"]["serve_late"]
     assert written["params"]["model"] == str(out / MODEL_FILE)
     name, params = baselines.parse_policy_spec(written["spec"])
     assert name == "cfla" and params["value"] == "model"

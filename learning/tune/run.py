@@ -234,7 +234,7 @@ def _finish(st, sp, best, heldout, out: Path, workers: int, command, progress) -
             "default": summary(default_m),
             "difference": {"mean": diff_mean, "ci95": diff_half, "paired": True},
         },
-        "command": command,
+        "command": command or "",
         "date": _dt.date.today().isoformat(),
         "versions": _versions(),
     }

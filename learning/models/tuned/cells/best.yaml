@@ -14,7 +14,11 @@ scenario: deadline
 set: {}
 cells:
   robots.0.count=10,tasks.deadline=900:
-    best: guerrero_oliver-bins
+    best: ccf-eq2
     heldout:
+      ccf-eq2: 94.125
+      cfla-eq2: 92.5
       guerrero_oliver-bins: 90.25
       threshold_priority-main: 88.875
+      cts-eq2: 88.5
+      edf-eq2: 86.75

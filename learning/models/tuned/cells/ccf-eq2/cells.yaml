@@ -1,0 +1,16 @@
+# The cells of this folder, each tuned by `mrta tune` into its sub-folder (written by
+# `mrta tune-grid`; read by an experiment's `per_cell: FOLDER`).
+format: mrta-cells/1
+policy: ccf
+space: eq2
+fixed: {}
+scenario: deadline
+set: {}
+keys:
+- robots.0.count
+- tasks.deadline
+cells:
+- values:
+    tasks.deadline: 900
+    robots.0.count: 10
+  folder: robots.0.count=10,tasks.deadline=900
