@@ -13,12 +13,8 @@ heldout_seeds:
 scenario: deadline
 set: {}
 cells:
-  robots.0.count=10,tasks.deadline=900:
-    best: ccf-eq2
+  robots.0.count=10,tasks.deadline=1500:
+    best: threshold_priority-main
     heldout:
-      ccf-eq2: 94.125
-      cfla-eq2: 92.5
-      guerrero_oliver-bins: 90.25
-      threshold_priority-main: 88.875
-      cts-eq2: 88.5
-      edf-eq2: 86.75
+      threshold_priority-main: 120.5
+      guerrero_oliver-bins: 114.875

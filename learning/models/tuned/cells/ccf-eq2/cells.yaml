@@ -11,6 +11,14 @@ keys:
 - tasks.deadline
 cells:
 - values:
+    tasks.deadline: 1200
+    robots.0.count: 10
+  folder: robots.0.count=10,tasks.deadline=1200
+- values:
+    tasks.deadline: 600
+    robots.0.count: 10
+  folder: robots.0.count=10,tasks.deadline=600
+- values:
     tasks.deadline: 900
     robots.0.count: 10
   folder: robots.0.count=10,tasks.deadline=900
