@@ -188,38 +188,49 @@ class BidEnv(BaseEnvViews, ParallelEnv):
             info.pop("action_mask", None)
         return infos
 
-    def step(self, actions: dict[str, Any]):
-        if not self.agents:
-            raise RuntimeError("step() called before reset() or after the episode ended")
+    def slot_values(self, actions: dict[str, Any], noun: str, missing_says: str) -> np.ndarray:
+        """The ``(n, K)`` array of one step's per-slot ``actions`` (``noun``: what they are,
+        for the errors), checked: a dict over every live agent, shape ``(K,)``, finite."""
         if not isinstance(actions, dict):
-            raise TypeError(f"actions must be a dict agent -> bids, got {type(actions).__name__}")
+            raise TypeError(f"actions must be a dict agent -> {noun}, got {type(actions).__name__}")
         unknown = [a for a in actions if a not in self.agents]
         if unknown:
             raise AgentKeyError(
-                f"unknown agent key(s) {unknown!r} in actions; live agents are robot_0 .. robot_{self.n - 1}"
+                f"unknown agent key(s) {unknown!r} in actions; live agents are robot_0 .. "
+                f"robot_{self.n - 1}"
             )
         missing = [a for a in self.agents if a not in actions]
         if missing:
             raise AgentKeyError(
-                f"actions are missing for agent(s) {missing!r}; every live agent bids"
+                f"actions are missing for agent(s) {missing!r}; every live agent {missing_says}"
             )
-        bids = np.zeros((self.n, self.K))
+        values = np.zeros((self.n, self.K))
         for agent, value in actions.items():
-            b = np.asarray(value, dtype=np.float64)
-            if b.shape != (self.K,):
+            v = np.asarray(value, dtype=np.float64)
+            if v.shape != (self.K,):
                 raise ValueError(
-                    f"bids of agent {agent!r} have shape {b.shape}; expected ({self.K},), one per task slot"
+                    f"{noun} of agent {agent!r} have shape {v.shape}; expected ({self.K},), one "
+                    "per task slot"
                 )
-            if not np.isfinite(b).all():
-                raise ValueError(f"bids of agent {agent!r} must be finite, got {b.tolist()}")
-            bids[self.agent_index[agent]] = np.clip(b, -1.0, 1.0)
-        task_actions = self.auction.act(self.base, bids=bids)
+            if not np.isfinite(v).all():
+                raise ValueError(f"{noun} of agent {agent!r} must be finite, got {v.tolist()}")
+            values[self.agent_index[agent]] = v
+        return values
+
+    def _play(self, task_actions: dict[str, int]):
+        """Step the base env with the auction's ``task_actions``; this env's step result."""
         obs, rewards, terms, truncs, infos = self.base.step(task_actions)
         for a, info in self._infos(infos).items():
             info["task_action"] = int(task_actions[a])
         out = self._observations(obs)
         self.agents = list(self.base.agents)
         return out, rewards, terms, truncs, infos
+
+    def step(self, actions: dict[str, Any]):
+        if not self.agents:
+            raise RuntimeError("step() called before reset() or after the episode ended")
+        bids = np.clip(self.slot_values(actions, "bids", "bids"), -1.0, 1.0)
+        return self._play(self.auction.act(self.base, bids=bids))
 
 
 def bid_env(

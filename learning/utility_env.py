@@ -85,7 +85,7 @@ import numpy as np
 from baselines.base import check_params
 from baselines.guerrero_oliver import GuerreroOliver, work_capacity_table
 from learning.bid_env import N_SELF_EXTRA, N_SLOT_EXTRA, BidEnv, observation_size
-from mrta_env.environment import AgentKeyError, MRTAParallelEnv
+from mrta_env.environment import MRTAParallelEnv
 from mrta_env.snapshot import Snapshot
 
 __all__ = [
@@ -212,45 +212,13 @@ class UtilityEnv(BidEnv):
     def capacities(self, actions: dict[str, Any]) -> np.ndarray:
         """The ``(n, K)`` work capacities of one step's ``actions`` (checked: every live agent,
         shape ``(K,)``, finite values; module docstring)."""
-        if not isinstance(actions, dict):
-            raise TypeError(
-                f"actions must be a dict agent -> capacities, got {type(actions).__name__}"
-            )
-        unknown = [a for a in actions if a not in self.agents]
-        if unknown:
-            raise AgentKeyError(
-                f"unknown agent key(s) {unknown!r} in actions; live agents are robot_0 .. "
-                f"robot_{self.n - 1}"
-            )
-        missing = [a for a in self.agents if a not in actions]
-        if missing:
-            raise AgentKeyError(
-                f"actions are missing for agent(s) {missing!r}; every live agent sends its "
-                "capacities"
-            )
-        values = np.zeros((self.n, self.K))
-        for agent, value in actions.items():
-            v = np.asarray(value, dtype=np.float64)
-            if v.shape != (self.K,):
-                raise ValueError(
-                    f"capacities of agent {agent!r} have shape {v.shape}; expected "
-                    f"({self.K},), one per task slot"
-                )
-            if not np.isfinite(v).all():
-                raise ValueError(f"capacities of agent {agent!r} must be finite, got {v.tolist()}")
-            values[self.agent_index[agent]] = v
+        values = self.slot_values(actions, "capacities", "sends its capacities")
         return capacity_of(values)
 
     def step(self, actions: dict[str, Any]):
         if not self.agents:
             raise RuntimeError("step() called before reset() or after the episode ended")
-        task_actions = self.auction.act_with(self.base, self.capacities(actions))
-        obs, rewards, terms, truncs, infos = self.base.step(task_actions)
-        for a, info in self._infos(infos).items():
-            info["task_action"] = int(task_actions[a])
-        out = self._observations(obs)
-        self.agents = list(self.base.agents)
-        return out, rewards, terms, truncs, infos
+        return self._play(self.auction.act_with(self.base, self.capacities(actions)))
 
 
 def utility_env(
