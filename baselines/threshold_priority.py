@@ -170,11 +170,15 @@ class ThresholdPriority(LeaderAuction):
                             best = (key, robot, g2)
                 if best is not None:
                     _, robot, g2 = best
-                    g2.members.remove(robot)
-                    g1.members.append(robot)
-                    self.group_of[robot] = g1.uid
-                    self.stats.transfers += 1
+                    self._transfer(robot, g2, g1)
                     moved = True
+
+    def _transfer(self, robot: int, giving: Group, requesting: Group) -> None:
+        """Move ``robot`` from the ``giving`` group to the ``requesting`` one (paper 2 §3.3)."""
+        giving.members.remove(robot)
+        requesting.members.append(robot)
+        self.group_of[robot] = requesting.uid
+        self.stats.transfers += 1
 
     def _negotiate_by_capacity(self, snap: Snapshot) -> None:
         """:meth:`negotiate` when a work capacity is the robot's load capacity (paper 2 §4):
@@ -263,10 +267,7 @@ class ThresholdPriority(LeaderAuction):
                             best = (key, robot, g2)
                 if best is not None:
                     _, robot, g2 = best
-                    g2.members.remove(robot)
-                    g1.members.append(robot)
-                    self.group_of[robot] = g1.uid
-                    self.stats.transfers += 1
+                    self._transfer(robot, g2, g1)
                     moved = True
                     for uid in (g1.uid, g2.uid):
                         totals.pop(uid, None)
