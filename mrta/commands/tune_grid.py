@@ -290,11 +290,11 @@ def run(campaign: Campaign, progress: bool = True, command: str | None = None) -
     ``{(target folder, cell name): result}`` of every study (the tuned.yaml content). Each
     target's folder is locked while its cells run (:func:`mrta_env.files.folder_lock`), so two
     campaigns may tune different policies into one OUT at once, never the same one."""
-    import yaml
     from tqdm import tqdm
 
     from learning.tune import RESULT_FILE, tune
     from mrta_env.files import folder_lock
+    from mrta_env.yaml_input import read_yaml
 
     results: dict[tuple[str, str], dict[str, Any]] = {}
     studies = campaign.studies()
@@ -320,9 +320,9 @@ def run(campaign: Campaign, progress: bool = True, command: str | None = None) -
                         )  # fmt: skip
                         bar.update(1)
                     _add_cell(campaign, t, c)
-                    results[(t.folder, campaign.names[c])] = yaml.safe_load(
-                        (here / RESULT_FILE).read_text(encoding="utf-8")
-                    )
+                    results[(t.folder, campaign.names[c])] = read_yaml(
+                        here / RESULT_FILE, "tuned parameters"
+                    )  # bounded: a cell's folder may come from elsewhere
     return results
 
 
