@@ -27,6 +27,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import linear_sum_assignment
 from scipy.sparse.csgraph import connected_components, shortest_path
@@ -274,31 +275,67 @@ class _Consensus:
 
     ``p_ij <- max_{k in N_i ∪ {i}} p_kj`` and ``b_ij <- max {b_kj : k in N_i ∪ {i}, p_kj = p_ij}``
     (price ties go to the larger bidder index). Robots that hear everyone take the column
-    maxima directly; the others reduce over their closed neighbourhood with ``reduceat``.
+    maxima directly; the others reduce over their closed neighbourhood (:func:`_max_consensus`).
     """
 
     def __init__(self, adj: NDArray) -> None:
         closed = adj | np.eye(adj.shape[0], dtype=bool)
-        self.full = np.flatnonzero(closed.all(axis=1))
-        self.partial = np.flatnonzero(~closed.all(axis=1))
-        robot, self.nbr = np.nonzero(closed[self.partial])
-        self.starts = np.searchsorted(robot, np.arange(self.partial.size))
-        self.counts = np.diff(np.append(self.starts, self.nbr.size))
+        self.full = np.flatnonzero(closed.all(axis=1)).astype(np.intp)
+        self.partial = np.flatnonzero(~closed.all(axis=1)).astype(np.intp)
+        robot, nbr = np.nonzero(closed[self.partial])
+        self.nbr = nbr.astype(np.intp)
+        self.indptr = np.searchsorted(robot, np.arange(self.partial.size + 1)).astype(np.intp)
 
     def __call__(self, prices: NDArray, bidders: NDArray) -> tuple[NDArray, NDArray]:
-        new_p, new_b = prices.copy(), bidders.copy()
-        if self.full.size:
-            top = prices.max(axis=0)
-            new_p[self.full] = top
-            new_b[self.full] = np.where(prices == top, bidders, -1).max(axis=0)
-        if self.partial.size:
-            gathered = prices[self.nbr]  # (sum of closed degrees, n_tasks)
-            top = np.maximum.reduceat(gathered, self.starts, axis=0)
-            holds_top = gathered == np.repeat(top, self.counts, axis=0)
-            candidates = np.where(holds_top, bidders[self.nbr], -1)
-            new_p[self.partial] = top
-            new_b[self.partial] = np.maximum.reduceat(candidates, self.starts, axis=0)
+        new_p, new_b = np.empty_like(prices), np.empty_like(bidders)
+        _max_consensus(
+            prices, bidders, self.full, self.partial, self.indptr, self.nbr, new_p, new_b
+        )
         return new_p, new_b
+
+
+@njit(cache=True)
+def _max_consensus(prices, bidders, full, partial, indptr, nbr, new_p, new_b):  # pragma: no cover
+    """One max-consensus exchange into ``new_p``/``new_b``: rows ``full`` take the column maxima
+    over every copy, each row ``partial[r]`` over the copies ``nbr[indptr[r]:indptr[r + 1]]``;
+    the bidder is the largest index among the copies that hold the maximum price."""
+    n, t = prices.shape
+    top = np.empty(t, dtype=prices.dtype)
+    who = np.empty(t, dtype=bidders.dtype)
+    if full.size:
+        for j in range(t):
+            top[j] = prices[0, j]
+            who[j] = bidders[0, j]
+        for k in range(1, n):
+            for j in range(t):
+                p = prices[k, j]
+                if p > top[j]:
+                    top[j] = p
+                    who[j] = bidders[k, j]
+                elif p == top[j] and bidders[k, j] > who[j]:
+                    who[j] = bidders[k, j]
+        for r in full:
+            for j in range(t):
+                new_p[r, j] = top[j]
+                new_b[r, j] = who[j]
+    for r in range(partial.size):
+        first = nbr[indptr[r]]
+        for j in range(t):
+            top[j] = prices[first, j]
+            who[j] = bidders[first, j]
+        for e in range(indptr[r] + 1, indptr[r + 1]):
+            k = nbr[e]
+            for j in range(t):
+                p = prices[k, j]
+                if p > top[j]:
+                    top[j] = p
+                    who[j] = bidders[k, j]
+                elif p == top[j] and bidders[k, j] > who[j]:
+                    who[j] = bidders[k, j]
+        row = partial[r]
+        for j in range(t):
+            new_p[row, j] = top[j]
+            new_b[row, j] = who[j]
 
 
 def distributed_auction(
