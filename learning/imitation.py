@@ -120,19 +120,26 @@ def pretrain(
     learning_rate: float = 1e-3,
     seed: int = 0,
     progress: bool = False,
+    return_scale: float = 1.0,
 ) -> dict[str, float]:
     """Fit an SB3 (maskable) actor-critic ``policy`` to ``demos`` in place; return the final
     epoch's mean cross-entropy, the share of decisions where the policy's most likely action
-    is the teacher's, and the critic's mean squared error."""
+    is the teacher's, and the critic's mean squared error (of the scaled returns).
+
+    ``return_scale``: the critic learns ``return_scale`` times the returns, the scale PPO's
+    rewards will have (``reward_scale``). The actor's and the critic's gradients are clipped
+    apart (norm 0.5 each), so that the critic's error, large at the start, cannot shrink the
+    actor's step."""
     import torch as th
 
     rng = np.random.default_rng(seed)
-    opt = th.optim.Adam(policy.parameters(), lr=learning_rate)
+    params = [p for p in policy.parameters() if p.requires_grad]
+    opt = th.optim.Adam(params, lr=learning_rate)
     obs = th.as_tensor(demos.obs)
     acts = th.as_tensor(demos.actions)
     masks = th.as_tensor(demos.masks)
     vobs = th.as_tensor(demos.value_obs)
-    rets = th.as_tensor(demos.returns)
+    rets = th.as_tensor(demos.returns * np.float32(return_scale))
     m, s = len(acts), len(rets)
     n_batches = -(-m // batch_size)  # every decision in every epoch
     stats: dict[str, float] = {}
@@ -156,8 +163,7 @@ def pretrain(
             ce = -log_prob.mean()
             v_loss = th.nn.functional.mse_loss(values, rets[j])
             opt.zero_grad()
-            (ce + 0.5 * v_loss).backward()
-            th.nn.utils.clip_grad_norm_(policy.parameters(), 0.5)
+            _clipped_backward(params, (ce, 0.5 * v_loss), 0.5)
             opt.step()
             ce_sum += ce.item()
             v_sum += v_loss.item()
@@ -165,6 +171,23 @@ def pretrain(
     policy.set_training_mode(False)
     stats["agreement"] = agreement(policy, demos)
     return stats
+
+
+def _clipped_backward(params: list[Any], losses: tuple[Any, ...], max_norm: float) -> None:
+    """Set ``params``' gradients to the sum of each loss's gradient, each clipped to
+    ``max_norm`` on its own."""
+    import torch as th
+
+    total = [th.zeros_like(p) for p in params]
+    for loss in losses:
+        grads = th.autograd.grad(loss, params, retain_graph=True, allow_unused=True)
+        grads = [th.zeros_like(p) if g is None else g for p, g in zip(params, grads, strict=True)]
+        norm = th.sqrt(sum((g * g).sum() for g in grads))
+        factor = min(1.0, max_norm / (float(norm) + 1e-6))
+        for t, g in zip(total, grads, strict=True):
+            t.add_(g, alpha=factor)
+    for p, t in zip(params, total, strict=True):
+        p.grad = t
 
 
 def agreement(policy: Any, demos: Demonstrations) -> float:

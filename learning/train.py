@@ -119,7 +119,14 @@ KEEP_CHECKPOINTS = 3
 #: PPO settings used unless ``hyperparams`` says otherwise: ``n_steps`` per slot, so a rollout
 #: holds ``n_steps x envs x robots`` samples; ``batch_size`` defaults to half a rollout (two
 #: minibatches per epoch, as MAPPO-style shared-parameter PPO does), 5 epochs
-DEFAULT_HYPERPARAMS: dict[str, Any] = {"n_steps": 128, "n_epochs": 5, "learning_rate": 3e-4}
+DEFAULT_HYPERPARAMS: dict[str, Any] = {
+    "n_steps": 128,
+    "n_epochs": 5,
+    "learning_rate": 3e-4,
+    "reward_scale": 0.01,
+}
+#: the settings of :class:`HyperParams` that are the trainer's, not the SB3 algorithm's
+TRAINER_SETTINGS = ("reward_scale",)
 #: the most samples in one rollout (``n_steps x envs x robots``; the buffer holds them all)
 MAX_ROLLOUT = 1 << 24
 
@@ -144,6 +151,12 @@ class HyperParams(BaseModel):
     normalize_advantage: Annotated[bool, Field(strict=True)] = True
     target_kl: Annotated[Real, Field(gt=0, le=1e6)] | None = None
     stats_window_size: Annotated[Whole, Field(ge=1, le=100_000)] = 100
+    #: the factor every training reward is multiplied by before the learner sees it (the env's
+    #: reward, logs and evaluations stay unscaled). PPO clips one gradient norm over actor and
+    #: critic together; with the env's rewards (tens per task finished on time) the critic's
+    #: squared error dwarfs the policy's loss (gradient norms about 950 and 0.6 on the deadline
+    #: preset) and the clip leaves the actor almost nothing. 0.01 brings returns to order 1.
+    reward_scale: Annotated[Real, Field(gt=0, le=1e6)] = 0.01
 
 
 class SetNetArgs(BaseModel):
@@ -177,6 +190,11 @@ def check_net(net: Any, mode: LearnedMode) -> dict[str, Any]:
         )
     checked = validate(SetNetArgs, net, "net").model_dump()
     return {**checked, "hidden": checked["hidden"] or DEFAULT_HIDDEN}
+
+
+def reward_scale(hp: dict[str, Any]) -> float:
+    """The run's ``reward_scale`` (:class:`HyperParams`); 1.0 for a run recorded before it."""
+    return float(hp.get("reward_scale", 1.0))
 
 
 def check_hyperparams(hyperparams: dict[str, Any] | None) -> dict[str, Any]:
@@ -440,11 +458,12 @@ def _build_model(plan: _Plan, venv: Any, ckpt: Path | None, shape: dict[str, Any
     if ckpt is not None:
         return resume_model(ckpt, plan.algo, venv, plan.hp, shape, tb, kind)
     kwargs = policy_kwargs(plan.net, plan.mode.name)
+    hp = {k: v for k, v in plan.hp.items() if k not in TRAINER_SETTINGS}
     try:
         return algo_class(plan.algo)(policy_class(plan.algo, kind), venv, seed=plan.seed,
                                      device="cpu", verbose=0, tensorboard_log=tb,
                                      **({"policy_kwargs": kwargs} if kwargs else {}),
-                                     **plan.hp)  # fmt: skip
+                                     **hp)  # fmt: skip
     except TypeError as exc:
         raise ValueError(f"hyperparams: {exc}") from None
 
@@ -461,7 +480,7 @@ def _imitate(plan: _Plan, model: Any, progress: bool) -> dict[str, Any] | None:
     demos = collect(plan.env_factory(), plan.imitate, seeds, gamma=float(model.gamma),
                     progress=progress)  # fmt: skip
     fit = pretrain(model.policy, demos, epochs=plan.imitate_epochs, seed=plan.seed,
-                   progress=progress)  # fmt: skip
+                   progress=progress, return_scale=reward_scale(plan.hp))  # fmt: skip
     return {**plan.settings["imitate"], "decisions": len(demos),
             "teacher_on_time": round(demos.teacher_on_time, 2),
             **{k: round(v, 4) for k, v in fit.items()},
@@ -624,11 +643,12 @@ def train(
     import torch
     from stable_baselines3.common.vec_env import VecMonitor
 
-    from learning.vec_env import make_vec_env
+    from learning.vec_env import ScaledRewards, make_vec_env
 
     torch.set_num_threads(torch_threads)
     shape, n_agents = _probe(plan)
-    venv = VecMonitor(make_vec_env(plan.train_env_factory(), envs=plan.envs))
+    venv = ScaledRewards(VecMonitor(make_vec_env(plan.train_env_factory(), envs=plan.envs)),
+                         reward_scale(plan.hp))  # fmt: skip
     try:
         model = _build_model(plan, venv, ckpt, shape)
         meta = {"format": MODEL_FORMAT, "shape": shape, "algo": plan.algo,

@@ -52,7 +52,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from mrta_env.vector_env import CopyError, VectorEnv
 from mrta_env.workers import START_METHOD
 
-__all__ = ["StackedAgents", "AgentSlots", "VectorSlots", "make_vec_env"]
+__all__ = ["StackedAgents", "AgentSlots", "ScaledRewards", "VectorSlots", "make_vec_env"]
 
 #: methods whose result is one value per agent (split over the slots, not repeated)
 PER_AGENT_METHODS = ("action_masks",)
@@ -170,6 +170,26 @@ class StackedAgents(gymnasium.Env):
 
     def close(self) -> None:
         self.par.close()
+
+
+class ScaledRewards(VecEnvWrapper):
+    """The rewards of ``venv`` multiplied by ``scale`` (``reward_scale`` of
+    :class:`learning.train.HyperParams`); put outside ``VecMonitor`` so that the episode
+    returns it logs stay the env's. Everything else passes through (action masks included)."""
+
+    def __init__(self, venv: VecEnv, scale: float):
+        super().__init__(venv)
+        self.scale = float(scale)
+
+    def reset(self) -> Any:
+        return self.venv.reset()
+
+    def step_wait(self):
+        obs, rewards, dones, infos = self.venv.step_wait()
+        return obs, rewards * self.scale, dones, infos
+
+    def action_masks(self) -> np.ndarray:
+        return self.venv.action_masks()  # type: ignore[attr-defined]
 
 
 class AgentSlots(VecEnvWrapper):

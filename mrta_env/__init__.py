@@ -4,10 +4,10 @@
 >>> env = mrta_env.parallel_env("deadline", **{"tasks.deadline": 900})
 >>> obs, infos = env.reset(seed=0)
 
-Every preset is also a versioned PettingZoo module (``mrta_env.deadline_v1.parallel_env()``),
-registered on import: ``pettingzoo.make("parallel", "mrta/deadline_v1")``.
+Every preset is also a versioned PettingZoo module (``mrta_env.deadline_v2.parallel_env()``),
+registered on import: ``pettingzoo.make("parallel", "mrta/deadline_v2")``.
 ``mrta_env.vector_env("deadline", num_envs=8)`` batches E copies into ``(E, n, ...)`` arrays
-(:mod:`mrta_env.vector_env`); ``gymnasium.make_vec("mrta/deadline-v1", num_envs=8)`` gives them
+(:mod:`mrta_env.vector_env`); ``gymnasium.make_vec("mrta/deadline-v2", num_envs=8)`` gives them
 as a gymnasium vector env with one slot per agent.
 """
 

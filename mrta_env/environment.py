@@ -52,6 +52,12 @@ With K task slots and M = ``env.nearby_robots``, D = <observation size>
 
 <observation table>
 
+Four fields are on fixed scales, so that one policy can play any deadline and team size: the
+time to deadline in ticks and the deadline itself over ``DEADLINE_SCALE`` = 2000 ticks, the
+team size and the robots without a task over ``TEAM_SCALE`` = 32 robots (clipped; preset
+version 2). ``deadline`` (time to deadline / the task's own deadline) reads 1.0 at appearance
+whatever the deadline; ``deadline_left`` tells 600 ticks left from 1500.
+
 ### Step modes
 
 ``env.step_mode: event`` (default) advances the world until some robot needs a decision (it
@@ -91,8 +97,8 @@ are dotted keys, e.g. ``parallel_env("deadline", **{"tasks.deadline": 900})``.
 ### Versions and registry
 
 Every preset is also a versioned module with ``env``, ``parallel_env`` and ``raw_env``
-(``mrta_env.deadline_v1``) and is registered with PettingZoo on import
-(``pettingzoo.make("parallel", "mrta/deadline_v1")``); a preset env's ``metadata["name"]`` is
+(``mrta_env.deadline_v2``) and is registered with PettingZoo on import
+(``pettingzoo.make("parallel", "mrta/deadline_v2")``); a preset env's ``metadata["name"]`` is
 its versioned name, any other scenario's ``mrta_env_v0`` (:mod:`mrta_env.registration`).
 
 ### Copies
@@ -433,7 +439,8 @@ class MRTAParallelEnv(ParallelEnv):
     def state(self) -> np.ndarray:
         """Global state for centralised critics: per robot (x/W, y/H, load/C, status/4,
         (assignment+1)/K, speed/max) and per slot (active, x/W, y/H, remaining fraction,
-        time to deadline, priority/5, coalition/n), then tick/ticks."""
+        time to deadline / deadline, time to deadline in ticks / 2000, priority/5,
+        coalition/n), then tick/ticks (:data:`mrta_env.observe.STATE_TASK`)."""
         if self.world is None:
             raise RuntimeError("state() called before reset()")
         return self.world.state_vector(self._speed_max)

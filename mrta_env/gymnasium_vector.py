@@ -14,11 +14,11 @@ slots: slot ``s`` is agent ``s % n`` of copy ``s // n`` (parameter sharing), wit
   ``reset(seed=s)`` gives copy ``e`` the seed ``s + e`` (a list: one seed per copy).
 
 Every preset is registered with gymnasium on ``import mrta_env`` as ``mrta/<preset>-v<N>``
-(``mrta/deadline-v1``), with this module as its ``vector_entry_point``:
+(``mrta/deadline-v2``), with this module as its ``vector_entry_point``:
 
 >>> import gymnasium, numpy as np
 >>> import mrta_env
->>> venv = gymnasium.make_vec("mrta/deadline-v1", num_envs=2, **{"env.observation": "flat"})
+>>> venv = gymnasium.make_vec("mrta/deadline-v2", num_envs=2, **{"env.observation": "flat"})
 >>> venv.num_envs, venv.copies, venv.agents_per_copy  # 2 copies x 10 robots
 (20, 2, 10)
 >>> obs, infos = venv.reset(seed=0)

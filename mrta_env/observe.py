@@ -3,9 +3,9 @@
 The layout is written once, in the field tables below (:data:`SELF_FIELDS`, :data:`TASK_FIELDS`,
 :data:`NEARBY_FIELDS`; :data:`STATE_ROBOT`, :data:`STATE_TASK` for ``state()``): the offsets
 the numba pass writes at, the Box bounds of the env (:func:`bounds`) and the table of the env's
-docstring (:func:`docstring_table`) are all derived from them. Only the commanded velocity and
-the time to deadline are clipped (to [-1, 1]); every other field is inside its bounds by
-construction.
+docstring (:func:`docstring_table`) are all derived from them. Only the commanded velocity, the
+time to deadline (on both scales) and the counts on the fixed team scale are clipped; every other
+field is inside its bounds by construction.
 """
 
 from __future__ import annotations
@@ -44,6 +44,8 @@ if PRIORITIES[-1] != _TOP_PRIORITY:  # pragma: no cover - a developer's edit
     )
 
 __all__ = [
+    "DEADLINE_SCALE",
+    "TEAM_SCALE",
     "Field",
     "SELF_FIELDS",
     "TASK_FIELDS",
@@ -61,6 +63,14 @@ __all__ = [
     "observe",
     "observe_counted",
 ]
+
+#: ticks that read 1.0 in the fields on a fixed time scale (``task.deadline_left``,
+#: ``task.deadline_length``): the same tick count reads the same value whatever the task's
+#: deadline, so one policy can compare tasks across deadlines (600 .. 1500 ticks read 0.3 ..
+#: 0.75); written out in this file for the same reason as :data:`KERNEL_TABLES`
+DEADLINE_SCALE = 2000.0
+#: robots that read 1.0 in ``team_size`` and ``free_robots`` (clipped above)
+TEAM_SCALE = 32.0
 
 K_SIZED = "K"
 """The size of a field with one entry per task slot."""
@@ -98,6 +108,8 @@ SELF_FIELDS: tuple[Field, ...] = (
     Field("assignment", K_SIZED, 0, 1, "assignment one-hot over the K slots (all 0 = none)", True),
     Field("depot", 2, -1, 1, "depot position relative to the robot, dx / W, dy / H"),
     Field("time", 1, 0, 1, "episode time elapsed, tick / ``world.ticks``"),
+    Field("team_size", 1, 0, 1, f"team size n / {TEAM_SCALE:g} (clipped)"),
+    Field("free_robots", 1, 0, 1, f"robots without a task / {TEAM_SCALE:g} (clipped)"),
 )
 #: one block per task slot, after the own block (all 0 if the robot does not know the task)
 TASK_FIELDS: tuple[Field, ...] = (
@@ -105,6 +117,20 @@ TASK_FIELDS: tuple[Field, ...] = (
     Field("position", 2, -1, 1, "task position relative to the robot, dx / W, dy / H"),
     Field("remaining", 1, 0, 1, "remaining weight at the object / its weight"),
     Field("deadline", 1, -1, 1, "time to deadline / deadline (1 without deadline, < 0 late)"),
+    Field(
+        "deadline_left",
+        1,
+        -1,
+        1,
+        f"time to deadline in ticks / {DEADLINE_SCALE:g} (clipped; 1 without deadline)",
+    ),
+    Field(
+        "deadline_length",
+        1,
+        0,
+        1,
+        f"the task's deadline in ticks / {DEADLINE_SCALE:g} (clipped; 1 without deadline)",
+    ),
     Field("priority", 1, 0, 1, f"priority / {PRIORITIES[-1]}"),
     Field("coalition", 1, 0, 1, "coalition size (robots assigned) / n"),
     Field("depot_distance", 1, 0, 1, "object-depot distance / arena diagonal"),
@@ -154,10 +180,14 @@ S_STATUS = _SELF["status"][0]
 S_ASSIGNMENT = _SELF["assignment"][0]
 S_DEPOT, S_DEPOT_PER_K = _SELF["depot"]
 S_TIME, S_TIME_PER_K = _SELF["time"]
+S_TEAM, S_TEAM_PER_K = _SELF["team_size"]
+S_FREE, S_FREE_PER_K = _SELF["free_robots"]
 T_KNOWN = _TASK["known"][0]
 T_POSITION = _TASK["position"][0]
 T_REMAINING = _TASK["remaining"][0]
 T_DEADLINE = _TASK["deadline"][0]
+T_DEADLINE_LEFT = _TASK["deadline_left"][0]
+T_DEADLINE_LENGTH = _TASK["deadline_length"][0]
 T_PRIORITY = _TASK["priority"][0]
 T_COALITION = _TASK["coalition"][0]
 T_DEPOT_DISTANCE = _TASK["depot_distance"][0]
@@ -285,6 +315,14 @@ def observe(
     base = N_SELF + N_SELF_PER_K * K
     s_depot = S_DEPOT + S_DEPOT_PER_K * K
     s_time = S_TIME + S_TIME_PER_K * K
+    s_team = S_TEAM + S_TEAM_PER_K * K
+    s_free = S_FREE + S_FREE_PER_K * K
+    team = min(n / TEAM_SCALE, 1.0)
+    free = 0
+    for i in range(n):
+        if RI[i, RobotInt.TASK] < 0:
+            free += 1
+    free_share = min(free / TEAM_SCALE, 1.0)
     for i in range(n):
         o = obs[i]
         x, y = RF[i, RobotFloat.X], RF[i, RobotFloat.Y]
@@ -303,6 +341,8 @@ def observe(
         o[s_depot] = (dpx - x) / W
         o[s_depot + 1] = (dpy - y) / H
         o[s_time] = prm[OTIME]
+        o[s_team] = team
+        o[s_free] = free_share
         mask[i, 0] = 1
         mask[i, K + 1] = 1
         for k in range(K):
@@ -319,9 +359,14 @@ def observe(
             o[f + T_REMAINING] = TI[k, TaskInt.REMAINING] / max(TI[k, TaskInt.WEIGHT], 1)
             dl = TI[k, TaskInt.DEADLINE]
             if dl > 0:
-                o[f + T_DEADLINE] = (dl - (prm[ONOW] - TI[k, TaskInt.APPEAR])) / dl
+                left = dl - (prm[ONOW] - TI[k, TaskInt.APPEAR])
+                o[f + T_DEADLINE] = left / dl
+                o[f + T_DEADLINE_LEFT] = left / DEADLINE_SCALE
+                o[f + T_DEADLINE_LENGTH] = min(dl / DEADLINE_SCALE, 1.0)
             else:
                 o[f + T_DEADLINE] = 1.0
+                o[f + T_DEADLINE_LEFT] = 1.0
+                o[f + T_DEADLINE_LENGTH] = 1.0
             o[f + T_PRIORITY] = TI[k, TaskInt.PRIORITY] / _TOP_PRIORITY
             o[f + T_COALITION] = coalition[k] / n
             o[f + T_DEPOT_DISTANCE] = (
@@ -331,14 +376,16 @@ def observe(
             o[f + T_ASSIGNED] = 1.0 if a == k else 0.0
         if M > 0 and n > 1:
             _nearby(RF, RI, i, M, base + N_TASK * K, W, H, o)
-        # the two fields that are clipped by design (documented in the env docstring): the
-        # commanded velocity (rounding) and the time to deadline of a late task; every other
-        # field lies in its bounds by construction, which the tests check
+        # the fields that are clipped by design (documented in the env docstring): the
+        # commanded velocity (rounding), the time to deadline of a late task (both scales) and
+        # the counts on the fixed team scale; every other field lies in its bounds by
+        # construction, which the tests check
         o[S_VELOCITY] = min(max(o[S_VELOCITY], -1.0), 1.0)
         o[S_VELOCITY + 1] = min(max(o[S_VELOCITY + 1], -1.0), 1.0)
         for k in range(K):
-            f = base + N_TASK * k + T_DEADLINE
-            o[f] = min(max(o[f], -1.0), 1.0)
+            f = base + N_TASK * k
+            o[f + T_DEADLINE] = min(max(o[f + T_DEADLINE], -1.0), 1.0)
+            o[f + T_DEADLINE_LEFT] = min(max(o[f + T_DEADLINE_LEFT], -1.0), 1.0)
 
 
 @njit(cache=True)
@@ -410,6 +457,12 @@ STATE_TASK: tuple[tuple[str, float, float, str], ...] = (
     ("y", -1, 1, "y / H"),
     ("remaining", -1, 1, "remaining weight / weight"),
     ("deadline", -1, 1, "time to deadline / deadline (clipped; 1 without deadline)"),
+    (
+        "deadline_left",
+        -1,
+        1,
+        f"time to deadline in ticks / {DEADLINE_SCALE:g} (clipped; 1 without deadline)",
+    ),
     ("priority", -1, 1, f"priority / {PRIORITIES[-1]}"),
     ("coalition", -1, 1, "coalition size / n"),
 )
@@ -471,6 +524,7 @@ def state_vector(
             TF[:, TaskFloat.Y] / H,
             TI[:, TaskInt.REMAINING] / np.maximum(TI[:, TaskInt.WEIGHT], 1),
             np.clip(np.where(deadline > 0, (deadline - age) / np.maximum(deadline, 1), 1.0), -1, 1),
+            np.clip(np.where(deadline > 0, (deadline - age) / DEADLINE_SCALE, 1.0), -1, 1),
             TI[:, TaskInt.PRIORITY] / _TOP_PRIORITY,
             coalition / n,
         ],

@@ -27,26 +27,26 @@ __all__ = [
     "versioned_name",
 ]
 
-#: registry namespace: ``mrta/deadline_v1``
+#: registry namespace: ``mrta/deadline_v2``
 NAMESPACE = "mrta"
 #: version of every shipped preset (one source: the modules, metadata and registry follow it)
 PRESET_VERSIONS: dict[str, int] = {
-    "deadline": 1,
-    "dynamic_assignment": 1,
-    "interference": 1,
-    "priorities": 1,
+    "deadline": 2,
+    "dynamic_assignment": 2,
+    "interference": 2,
+    "priorities": 2,
 }
 #: ``metadata["name"]`` of an env built from anything but a preset name
 GENERIC_NAME = "mrta_env_v0"
 
 
 def versioned_name(preset: str) -> str:
-    """``deadline`` -> ``deadline_v1``."""
+    """``deadline`` -> ``deadline_v2``."""
     return f"{preset}_v{PRESET_VERSIONS[preset]}"
 
 
 def gymnasium_id(preset: str) -> str:
-    """``deadline`` -> ``mrta/deadline-v1`` (gymnasium's id syntax: the version after ``-v``)."""
+    """``deadline`` -> ``mrta/deadline-v2`` (gymnasium's id syntax: the version after ``-v``)."""
     return f"{NAMESPACE}/{preset}-v{PRESET_VERSIONS[preset]}"
 
 

@@ -60,7 +60,7 @@ needs the ``if __name__ == "__main__":`` guard.
 >>> venv = mrta_env.vector_env("deadline", num_envs=3, **{"env.observation": "flat"})
 >>> obs, infos = venv.reset(seed=0)
 >>> obs.shape, venv.action_masks().shape  # (E, n, D + K + 2), (E, n, K + 2)
-((3, 10, 53), (3, 10, 5))
+((3, 10, 61), (3, 10, 5))
 >>> obs, rewards, terminations, truncations, infos = venv.step(np.zeros((3, 10), np.int64))
 >>> rewards.shape, terminations.shape, infos["needs_decision"].shape
 ((3, 10), (3, 10), (3, 10))

@@ -178,13 +178,13 @@ def test_versioned_module_and_registry(preset):
 
 
 def test_registered_env_passes_the_parallel_api_test():
-    parallel_api_test(pettingzoo.make("parallel", "mrta/deadline_v1", **SHORT), num_cycles=100)
+    parallel_api_test(pettingzoo.make("parallel", "mrta/deadline_v2", **SHORT), num_cycles=100)
 
 
 def test_generic_scenarios_keep_the_generic_name():
     cfg = mrta_env.load_scenario("deadline")
     assert mrta_env.parallel_env(cfg).metadata["name"] == "mrta_env_v0"
-    assert mrta_env.parallel_env("deadline").metadata["name"] == "deadline_v1"
+    assert mrta_env.parallel_env("deadline").metadata["name"] == "deadline_v2"
     # instance metadata: one env's name does not leak into another's
     assert mrta_env.MRTAParallelEnv.metadata["name"] == "mrta_env_v0"
 

@@ -67,10 +67,10 @@ def test_behaviour_cloning_copies_the_teacher_on_held_out_seeds(env_fn):
     untrained = _policy(env_fn)
     policy = _policy(env_fn)
     stats = pretrain(policy, demos, epochs=300, batch_size=128)
-    # checked at 0.89 held out (0.99 on the training decisions) against 0.18 untrained
-    assert agreement(untrained, held) < 0.4
+    # an untrained network already agrees on 0.2-0.67 of the decisions (torch seeds 0-5: the
+    # teacher's choice follows the relative positions); the copy must do clearly better
     assert stats["agreement"] > 0.95
-    assert agreement(policy, held) > 0.8
+    assert agreement(policy, held) > max(0.8, agreement(untrained, held) + 0.1)
     # the critic predicts the held-out returns better than their mean does (checked: 0.6 x var)
     with torch.no_grad():
         v = policy.predict_values(torch.as_tensor(held.value_obs)).flatten().numpy()
@@ -134,3 +134,18 @@ def test_mrta_train_imitate_end_to_end(tiny, tmp_path):
     assert (out / CHECKPOINTS / f"step_{0:012d}.zip").is_file()
     config = yaml.safe_load((out / "config.yaml").read_text())
     assert config["imitation"]["episodes"] == 2 and config["imitation"]["teacher"] == TEACHER
+
+
+def test_each_loss_is_clipped_on_its_own():
+    from learning.imitation import _clipped_backward
+
+    w = torch.nn.Parameter(torch.zeros(2))
+    small = (w * torch.tensor([0.3, 0.0])).sum()  # gradient norm 0.3: kept as it is
+    large = (w * torch.tensor([0.0, 900.0])).sum()  # gradient norm 900: clipped to 0.5
+    _clipped_backward([w], (small, large), 0.5)
+    np.testing.assert_allclose(w.grad.numpy(), [0.3, 0.5], rtol=1e-5)
+    # one clip over the sum, as before, would leave the small loss 0.3 * 0.5 / 900
+    w.grad = None
+    (small + large).backward()
+    torch.nn.utils.clip_grad_norm_([w], 0.5)
+    assert float(w.grad[0]) < 1e-3

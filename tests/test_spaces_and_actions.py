@@ -5,6 +5,7 @@ import pytest
 from conftest import SHORT
 
 import mrta_env
+from mrta_env import observe as ob
 from mrta_env.config import preset_names
 
 
@@ -56,13 +57,13 @@ def test_observation_fields_match_the_world():
     W, H = snap.arena
     assert o[0] == pytest.approx(r.x / W, abs=1e-6) and o[1] == pytest.approx(r.y / H, abs=1e-6)
     K = env.unwrapped.K
-    base = 15 + K
+    base = ob.N_SELF + ob.N_SELF_PER_K * K
     t = snap.tasks[1]
-    f = o[base + 10 : base + 20]
-    assert f[0] == 1.0
-    assert f[1] == pytest.approx((t.x - r.x) / W, abs=1e-6)
-    assert f[3] == pytest.approx(1.0)  # nothing loaded yet
-    assert f[5] == pytest.approx(t.priority / 5)
+    f = o[base + ob.N_TASK : base + 2 * ob.N_TASK]
+    assert f[ob.T_KNOWN] == 1.0
+    assert f[ob.T_POSITION] == pytest.approx((t.x - r.x) / W, abs=1e-6)
+    assert f[ob.T_REMAINING] == pytest.approx(1.0)  # nothing loaded yet
+    assert f[ob.T_PRIORITY] == pytest.approx(t.priority / 5)
 
 
 def test_action_mask_marks_servable_tasks():

@@ -203,3 +203,29 @@ def test_the_vector_env_route_equals_the_two_layer_route_slot_for_slot(mode):
     assert ends == 2
     new.close()
     old.close()
+
+
+def test_scaled_rewards_scale_what_the_learner_sees_not_the_logged_returns():
+    from stable_baselines3.common.vec_env import VecMonitor
+
+    from learning.vec_env import ScaledRewards
+
+    plain = VecMonitor(make_vec_env(_fn("task", TRUNCATED), envs=1))
+    scaled = ScaledRewards(VecMonitor(make_vec_env(_fn("task", TRUNCATED), envs=1)), 0.01)
+    for v in (plain, scaled):
+        v.seed(3)
+        v.reset()
+    returns_plain, returns_scaled, seen = [], [], 0.0
+    for _ in range(400):
+        masks = plain.action_masks()
+        serve = masks[:, 1:-1].argmax(axis=1) + 1  # the first task a slot may serve
+        a = np.where(masks[:, 1:-1].any(axis=1), serve, 0)
+        _, r_plain, _, info_plain = plain.step(a)
+        _, r_scaled, _, info_scaled = scaled.step(a)
+        np.testing.assert_allclose(r_scaled, 0.01 * r_plain, rtol=1e-6)
+        np.testing.assert_array_equal(scaled.action_masks(), plain.action_masks())
+        seen += float(np.abs(r_plain).sum())
+        returns_plain += [i["episode"]["r"] for i in info_plain if "episode" in i]
+        returns_scaled += [i["episode"]["r"] for i in info_scaled if "episode" in i]
+    assert seen > 0 and returns_plain  # rewards were paid and episodes ended
+    assert returns_scaled == returns_plain  # VecMonitor inside: the env's own returns

@@ -1,4 +1,4 @@
-"""The ``priorities`` preset, version 1: ``env``, ``parallel_env``, ``raw_env``."""
+"""The ``priorities`` preset, version 2: ``env``, ``parallel_env``, ``raw_env``."""
 
 from mrta_env.versioned import preset_api
 

@@ -1,4 +1,4 @@
-"""The ``interference`` preset, version 1: ``env``, ``parallel_env``, ``raw_env``."""
+"""The ``interference`` preset, version 2: ``env``, ``parallel_env``, ``raw_env``."""
 
 from mrta_env.versioned import preset_api
 

@@ -1,4 +1,4 @@
-"""The ``deadline`` preset, version 1: ``env``, ``parallel_env``, ``raw_env``."""
+"""The ``deadline`` preset, version 2: ``env``, ``parallel_env``, ``raw_env``."""
 
 from mrta_env.versioned import preset_api
 

@@ -1,4 +1,4 @@
-"""The ``dynamic_assignment`` preset, version 1: ``env``, ``parallel_env``, ``raw_env``."""
+"""The ``dynamic_assignment`` preset, version 2: ``env``, ``parallel_env``, ``raw_env``."""
 
 from mrta_env.versioned import preset_api
 
