@@ -79,6 +79,12 @@ def build_network(meta: ModelMeta) -> Any:
     mode, algo = get_mode(meta.shape.mode), get_algorithm(meta.algo)
     obs_space, act_space = mode.spaces(meta.shape.observation_size, meta.shape.actions)
     net = meta.net
+    if meta.backend == "torchrl" and net.kind == "set":  # the actor alone, as it was trained
+        from learning.torchrl_backend.nets import ActorPolicy
+
+        with _global_streams_kept():
+            return ActorPolicy(obs_space, act_space, kind="set", mode=mode.name,
+                               net=net.model_dump())  # fmt: skip
     cls = algo.policy_for(net.kind)
     if net.kind == "set":
         from learning.policies import set_policy_kwargs
@@ -204,13 +210,16 @@ class LearnedPolicy(Policy):
 
         from learning.policies import MASKED_LOGIT
 
-        actor = network.mlp_extractor.actor
+        # an SB3 policy's actor, or the torchrl backend's (learning.torchrl_backend.nets)
+        sb3 = hasattr(network, "mlp_extractor")
+        actor = network.mlp_extractor.actor if sb3 else network.actor
         with torch.no_grad():
             out = actor(torch.as_tensor(np.asarray(x, np.float32)), self._layout)
             g = None
             if not self.deterministic:
                 g = torch.Generator().manual_seed(int(self._rng.integers(2**63 - 1)))
-            if hasattr(network.action_space, "n"):  # logits over the task-choice actions
+            discrete = hasattr(network.action_space, "n") if sb3 else not network.continuous
+            if discrete:  # logits over the task-choice actions
                 if masks is not None:
                     out = torch.where(torch.as_tensor(np.asarray(masks, bool)), out, MASKED_LOGIT)
                 if g is None:
@@ -218,7 +227,7 @@ class LearnedPolicy(Policy):
                 return torch.multinomial(out.softmax(dim=-1), 1, generator=g).squeeze(-1).numpy()
             if g is not None:
                 noise = torch.randn(out.shape, generator=g)
-                out = out + network.log_std.exp() * noise
+                out = out + (network if sb3 else actor).log_std.exp() * noise
             return out.clamp(-1.0, 1.0).numpy()
 
     def act(self, env: Any) -> dict[str, int]:

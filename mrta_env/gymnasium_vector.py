@@ -23,7 +23,7 @@ Every preset is registered with gymnasium on ``import mrta_env`` as ``mrta/<pres
 (20, 2, 10)
 >>> obs, infos = venv.reset(seed=0)
 >>> obs.shape
-(20, 53)
+(20, 61)
 >>> obs, rewards, terminations, truncations, infos = venv.step(np.zeros(20, np.int64))
 >>> rewards.shape, venv.action_masks().shape
 ((20,), (20, 5))

@@ -194,7 +194,7 @@ def test_train_evaluation_report_has_the_table(tmp_path):
 
     run = tmp_path / "trained"
     run.mkdir()
-    shutil.copy(REPO / "learning" / "models" / "deadline_task.zip", run / MODEL_FILE)
+    shutil.copy(REPO / "learning" / "models" / "general_task.zip", run / MODEL_FILE)
     exp = evaluation_experiment(run, [4000000], policies=["greedy_nearest"])
     compare(exp, run / "eval", workers=1, progress=False, overrides={"world.ticks": 800})
     section = (run / "eval" / SUMMARY_FILE).read_text().split("## Diagnosis", 1)[1]

@@ -34,6 +34,9 @@ from mrta.cli import app
 from mrta_env.config_errors import ConfigError
 
 MODELS = Path(__file__).parent.parent / "learning" / "models"
+#: the models shipped before preset version 2 (observation size 53 at K = 3), kept as fixtures
+#: of the model-file format and of its conversion; they no longer fit the env's observations
+V1_MODELS = Path(__file__).parent / "data" / "v1_models"
 HP = {"n_steps": 32, "batch_size": 48}
 
 
@@ -237,7 +240,7 @@ def _with_meta(src: Path, dst: Path, meta: object = None, raw: bytes | None = No
 
 
 def test_an_oversized_member_is_refused_before_it_is_inflated(tmp_path):
-    src = MODELS / "deadline_task.zip"
+    src = V1_MODELS / "deadline_task.zip"
     bomb = tmp_path / "bomb.zip"
     with zipfile.ZipFile(src) as z:
         weights = z.read(POLICY_NAME)
@@ -257,7 +260,7 @@ def test_an_oversized_member_is_refused_before_it_is_inflated(tmp_path):
 
 
 def _meta(**changes):
-    meta = json.loads(zipfile.ZipFile(MODELS / "deadline_task.zip").read(META_NAME))
+    meta = json.loads(zipfile.ZipFile(V1_MODELS / "deadline_task.zip").read(META_NAME))
     for dotted, value in changes.items():
         *path, last = dotted.split("__")
         d = meta
@@ -292,7 +295,7 @@ def _meta(**changes):
     ],
 )
 def test_a_bad_meta_is_refused_naming_the_field(tmp_path, meta, words, entry_points):
-    path = _with_meta(MODELS / "deadline_task.zip", tmp_path / "m.zip", meta)
+    path = _with_meta(V1_MODELS / "deadline_task.zip", tmp_path / "m.zip", meta)
     with pytest.raises(ConfigError, match="^invalid model file") as err:
         read_model_meta(path)
     assert words in str(err.value)
@@ -305,13 +308,13 @@ def test_a_bad_meta_is_refused_naming_the_field(tmp_path, meta, words, entry_poi
     "raw, words", [(b"{not json", "its mrta.json is not JSON"), (b"[" * 100_000, "not JSON")]
 )
 def test_a_meta_that_is_not_json_is_refused(tmp_path, raw, words):
-    path = _with_meta(MODELS / "deadline_task.zip", tmp_path / "m.zip", raw=raw)
+    path = _with_meta(V1_MODELS / "deadline_task.zip", tmp_path / "m.zip", raw=raw)
     with pytest.raises(ValueError, match=words):
         read_model_meta(path)
 
 
 def test_weights_that_do_not_fit_the_described_network_are_refused(tmp_path, entry_points):
-    path = _with_meta(MODELS / "deadline_task.zip", tmp_path / "m.zip",
+    path = _with_meta(V1_MODELS / "deadline_task.zip", tmp_path / "m.zip",
                       _meta(net__pi=[32, 32]))  # fmt: skip
     with pytest.raises(ValueError, match=r"weights do not fit the network .* \[32, 32\]"):
         from learning.learned import load_network
@@ -321,12 +324,12 @@ def test_weights_that_do_not_fit_the_described_network_are_refused(tmp_path, ent
 
 def test_an_earlier_format_is_refused_with_the_way_to_convert_it(tmp_path):
     old = _meta(format=KeyError, net=KeyError)
-    path = _with_meta(MODELS / "deadline_task.zip", tmp_path / "old.zip", old)
+    path = _with_meta(V1_MODELS / "deadline_task.zip", tmp_path / "old.zip", old)
     with pytest.raises(ValueError, match="earlier format .*`python -m learning.run_files upgrade"):
         read_model_meta(path)
     new = upgrade_model_file(path, tmp_path / "new.zip")
-    assert read_model_meta(new) == read_model_meta(MODELS / "deadline_task.zip")
-    assert new.read_bytes() == (MODELS / "deadline_task.zip").read_bytes()
+    assert read_model_meta(new) == read_model_meta(V1_MODELS / "deadline_task.zip")
+    assert new.read_bytes() == (V1_MODELS / "deadline_task.zip").read_bytes()
 
 
 #: what each shipped model computed before its conversion to the current format, measured with
@@ -515,7 +518,7 @@ def test_the_converted_shipped_models_compute_as_before(name):
 
     from learning.learned import load_network
 
-    path = MODELS / f"deadline_{name}.zip"
+    path = V1_MODELS / f"deadline_{name}.zip"
     with zipfile.ZipFile(path) as z:
         assert sorted(z.namelist()) == [META_NAME, POLICY_NAME]  # nothing pickled ships
     meta, net = load_network(path)
@@ -538,14 +541,16 @@ def test_the_converted_shipped_models_compute_as_before(name):
             assert float(np.abs(mean).sum()) == pytest.approx(expected["mean_abs"], abs=1e-4)
 
 
-@pytest.mark.parametrize("name", list(BEFORE_CONVERSION))
-def test_the_shipped_models_play_an_episode(name):
+def test_the_shipped_model_plays_an_episode_and_version_1_models_are_refused():
     from learning.learned import LearnedPolicy
 
     env = mrta_env.parallel_env("deadline", **{"tasks.deadline": 900, "world.ticks": 3000})
-    pol = LearnedPolicy(path=str(MODELS / f"deadline_{name}.zip"))
-    env.reset(seed=1_000_000)
+    pol = LearnedPolicy(path=str(MODELS / "general_task.zip"), deterministic=False)
+    env.reset(seed=4_000_000)
     pol.reset(env)
     while env.agents:
         env.step(pol.act(env))
     assert env.unwrapped.metrics()["tasks_finished"] >= 3
+    old = LearnedPolicy(path=str(V1_MODELS / "deadline_task.zip"))
+    with pytest.raises(ValueError, match="observation size 53.*observation size 61"):
+        old.reset(env)

@@ -42,14 +42,14 @@ def test_every_seed_belongs_to_at_most_one_set():
     [
         ("configs/experiments/traps.yaml", "audit"),
         ("configs/experiments/paired.yaml", "audit"),
-        ("learning/models/evaluation.yaml", "legacy"),
-        ("learning/models/generalisation.yaml", "legacy"),
+        ("learning/models/evaluation.yaml", "evaluation"),
         ("learning/models/diagnosis.yaml", "selection"),
         ("configs/experiments/deadline_auction.yaml", "training"),
     ],
 )
 def test_the_shipped_files_seeds_are_in_their_named_set(path, name):
     seeds = yaml.safe_load((ROOT / path).read_text())["seeds"]
+    seeds = parse_seeds(seeds) if isinstance(seeds, str) else seeds
     assert {set_of(s) for s in seeds} == {name}
 
 

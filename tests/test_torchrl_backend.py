@@ -280,3 +280,50 @@ def test_model_files_name_their_backend(tmp_path):
     assert validate_meta({**meta, "backend": "torchrl"}, "m.zip").backend == "torchrl"
     assert validate_meta({**meta, "algo": "ppo"}, "m.zip").backend == "sb3"
     json.dumps(meta)
+
+
+@pytest.mark.parametrize("mode", ["task", "bid"])
+def test_the_set_actor_trains_and_plays_any_slot_count_and_team_size(tiny, tmp_path, mode):
+    out = tmp_path / f"set_{mode}"
+    with pytest.MonkeyPatch.context() as mp:
+        mp.delenv("RAY_ADDRESS", raising=False)
+        res = train(tiny, mode=mode, timesteps=400, out=out, collectors=1, net="set",
+                    hyperparams={"n_steps": 40, "n_epochs": 2},
+                    progress=False)  # fmt: skip
+    meta = read_model_meta(res.model_path)
+    assert meta["backend"] == "torchrl" and meta["net"]["kind"] == "set"
+    assert "vf" not in meta["net"] and len(meta["net"]["inputs"]) == 3
+    K = mrta_env.parallel_env(tiny).unwrapped.K
+    for overrides in ({}, {"tasks.count": K + 2}, {"robots.0.count": 5}):
+        m = _plays(res.model_path, tiny, overrides)
+        assert m["tasks_finished"] >= 0  # played to the end, no shape refused
+
+
+def test_the_set_actor_permutes_with_the_slots():
+    from learning.nets import layout_for
+    from learning.torchrl_backend.nets import SetActor
+
+    torch.manual_seed(0)
+    env = mrta_env.parallel_env("deadline")
+    obs, _ = env.reset(seed=2)
+    K = env.unwrapped.K
+    layout = layout_for("task", K, 0)
+    actor = SetActor("task", layout.size, K + 2, False, 32, "tanh")
+    a = env.agents[0]
+    x = np.concatenate([obs[a]["observation"], obs[a]["action_mask"].astype(np.float32)])
+    perm = [2, 0, 1]
+    from mrta_env import observe as ob
+
+    own = ob.N_SELF + ob.N_SELF_PER_K * K
+    y = x.copy()
+    for new, old in enumerate(perm):  # task blocks, the assignment one-hot and the mask entries
+        y[own + ob.N_TASK * new : own + ob.N_TASK * (new + 1)] = x[
+            own + ob.N_TASK * old : own + ob.N_TASK * (old + 1)
+        ]
+        y[ob.S_ASSIGNMENT + new] = x[ob.S_ASSIGNMENT + old]
+        y[layout.size - (K + 2) + 1 + new] = x[layout.size - (K + 2) + 1 + old]
+    with torch.no_grad():
+        px = actor(torch.as_tensor(x)[None])[0]
+        py = actor(torch.as_tensor(y)[None])[0]
+    torch.testing.assert_close(py[1 : K + 1], px[1 : K + 1][perm], atol=1e-6, rtol=0)
+    torch.testing.assert_close(py[[0, K + 1]], px[[0, K + 1]], atol=1e-6, rtol=0)

@@ -54,7 +54,8 @@ def test_a_short_run_beats_random_on_held_out_seeds(trained, tiny):
     )
     random_ret, random_met = _evaluate(tiny, "random", {}, HELD_OUT)
     # the stated margin: 1.3 x random's team return and 10 points more deadlines met (training
-    # seeds 0-3 give 1.5-4.2 x and +17 to +68 points on these seeds; random: 410, 0.28)
+    # seeds 0-3 give 0.62-1.58 x and +6 to +64 points on these seeds, seed 0 1.52 x and +64;
+    # random: 482, 0.34)
     assert learned_ret >= 1.3 * random_ret, (learned_ret, random_ret)
     assert learned_met >= random_met + 0.10, (learned_met, random_met)
 
@@ -62,7 +63,7 @@ def test_a_short_run_beats_random_on_held_out_seeds(trained, tiny):
 def test_model_and_config_files(trained, tiny):
     meta = read_model_meta(trained.model_path)
     assert meta["shape"] == {"mode": "task", "K": 3, "robots": 3,
-                             "observation_size": 15 + 3 + 30 + 5, "actions": 5}  # fmt: skip
+                             "observation_size": 17 + 3 + 36 + 5, "actions": 5}  # fmt: skip
     assert meta["format"] == 2 and meta["algo"] == "maskable_ppo"
     assert meta["net"] == {"kind": "mlp", "pi": [64, 64], "vf": [64, 64], "activation": "tanh"}
     import zipfile
@@ -171,8 +172,8 @@ def test_a_model_of_another_shape_is_refused_naming_both(trained, entry_points, 
     with pytest.raises(ValueError) as err:
         pol.reset(env)
     msg = str(err.value)
-    assert "trained for mode=task, K=3 task slots, 3 robots, observation size 53" in msg
-    assert "this scenario has mode=task, K=3 task slots, 10 robots, observation size 53" in msg
+    assert "trained for mode=task, K=3 task slots, 3 robots, observation size 61" in msg
+    assert "this scenario has mode=task, K=3 task slots, 10 robots, observation size 61" in msg
     env2 = mrta_env.parallel_env("deadline", **{"world.ticks": 300, "tasks.count": 2})
     env2.reset(seed=0)
     with pytest.raises(ValueError, match="this scenario has mode=task, K=2 task slots"):
@@ -320,25 +321,24 @@ def test_training_curve_and_checkpoint_evaluation(trained, tiny, tmp_path, entry
     assert bad.exit_code == 2 and "nope" in bad.output
 
 
-@pytest.mark.parametrize("name", ["task", "task_scratch", "bid"])
-def test_shipped_models_play_the_deadline_preset(name):
+def test_the_shipped_general_model_plays_other_team_sizes_and_deadlines():
     from pathlib import Path
 
     from baselines.rollout import run_episode
     from learning.learned import LearnedPolicy
 
-    mode = name.split("_")[0]
-    path = Path(__file__).parent.parent / "learning" / "models" / f"deadline_{name}.zip"
-    policy = LearnedPolicy(path=str(path))
+    path = Path(__file__).parent.parent / "learning" / "models" / "general_task.zip"
     meta = read_model_meta(path)
-    assert meta["scenario"] == "deadline" and meta["shape"]["mode"] == mode
-    assert meta["overrides"]["tasks.deadline"] == 900 and meta["shape"]["robots"] == 10
-    over = {"tasks.deadline": 900, "world.ticks": 3000}
-    m = run_episode("deadline", policy, EVAL_SEED_BASE, overrides=over)
-    assert m["tasks_finished"] >= 1  # it plays and delivers; its figures are in docs/learning.md
+    assert meta["scenario"] == "deadline" and meta["shape"]["mode"] == "task"
+    assert meta["net"]["kind"] == "set"
+    for over in ({"tasks.deadline": 600, "robots.0.count": 5},
+                 {"tasks.deadline": 1500, "robots.0.count": 20}):  # fmt: skip
+        policy = LearnedPolicy(path=str(path), deterministic=False)
+        m = run_episode("deadline", policy, EVAL_SEED_BASE, overrides={**over, "world.ticks": 3000})
+        assert m["tasks_finished"] >= 1  # it plays and delivers; its figures: docs/learning.md
     # the files that document it sit beside it
     for suffix in (".config.yaml", ".eval.md", ".curve.png"):
-        assert (path.parent / f"deadline_{name}{suffix}").is_file(), suffix
+        assert (path.parent / f"general_task{suffix}").is_file(), suffix
 
 
 def test_returns_do_not_count_the_time_between_a_stop_and_its_resume(tmp_path):

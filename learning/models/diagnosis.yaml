@@ -9,7 +9,7 @@ scenario: deadline
 set:
   tasks.deadline: 900
 policies:
-  - {name: learned, path: learning/models/deadline_task.zip}
+  - {name: learned, path: learning/models/general_task.zip, deterministic: false}
   - {name: guerrero_oliver, interference: polynomial, model: learning/models/tuned/guerrero_oliver_full.model.yaml}
   - {name: greedy_nearest}
 seeds: [4000000, 4000001, 4000002, 4000003]

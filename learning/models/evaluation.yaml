@@ -1,29 +1,30 @@
-name: learning_deadline
+name: learning_general
 description: >
-  The shipped learned policies (learning/models/deadline_task.zip, imitation of the tuned
-  auction then PPO; deadline_task_scratch.zip, PPO from scratch; deadline_bid.zip; all trained at
-  DL 900) against every transport baseline, default and tuned (learning/models/tuned/, tuned at
-  DL 900 on seeds 0-7), and the rollout planner on the best tuned auction; DL 900 and 1200, 16
-  held-out seeds no training or tuning run used. Run from the repository root:
+  The general learned policy (learning/models/general_task.zip: task mode, the set network,
+  trained across DL 600-1500 and 5-20 robots) against the baselines of every cell of the
+  deadline x team-size grid: the seeds' auctions and the CFSTP solvers tuned per cell
+  (learning/models/tuned/cells/, the tuning campaign: tuning:0-3, checked on selection:0-7),
+  the CFSTP solvers CCF and CTS at their defaults, greedy_nearest and random; the 16
+  evaluation seeds (mrta_env.seed_sets: evaluation:0-15), which no training, tuning or
+  checkpoint selection used. The reference of the paired differences is the per-cell tuned
+  leader auction. Run from the repository root:
   mrta compare learning/models/evaluation.yaml --out runs/learning_eval
 scenario: deadline
 grid:
-  tasks.deadline: [900, 1200]
+  tasks.deadline: [600, 900, 1200, 1500]
+  robots.0.count: [5, 10, 20]
+reference: 2
 policies:
-  - {name: learned, path: learning/models/deadline_task.zip}
-  - {name: learned, path: learning/models/deadline_task.zip, deterministic: false}
-  - {name: learned, path: learning/models/deadline_task_scratch.zip}
-  - {name: learned, path: learning/models/deadline_bid.zip}
-  - {name: guerrero_oliver, interference: polynomial}
-  - {name: guerrero_oliver, interference: polynomial, model: learning/models/tuned/guerrero_oliver_full.model.yaml}
-  - {name: guerrero_oliver, interference: polynomial, deadline_mode: remaining}
-  - {name: guerrero_oliver, interference: polynomial, deadline_mode: remaining, model: learning/models/tuned/guerrero_oliver_remaining.model.yaml}
-  - {name: threshold_priority}
-  - {name: threshold_priority, threshold: 5.098877131553441, aggregation_wait: 827}
-  - {name: response_threshold}
-  - {name: response_threshold, threshold: 25.905429724992004, steepness: 1.446705782182887}
+  - {name: learned, path: learning/models/general_task.zip, deterministic: false}
+  - {name: learned, path: learning/models/general_task.zip}
+  - {name: guerrero_oliver, per_cell: learning/models/tuned/cells/guerrero_oliver-bins}
+  - {name: threshold_priority, per_cell: learning/models/tuned/cells/threshold_priority-main}
+  - {name: ccf, per_cell: learning/models/tuned/cells/ccf-eq2}
+  - {name: cts, per_cell: learning/models/tuned/cells/cts-eq2}
+  - {name: cfla, per_cell: learning/models/tuned/cells/cfla-eq2}
+  - {name: edf, per_cell: learning/models/tuned/cells/edf-eq2}
+  - {name: ccf}
+  - {name: cts}
   - {name: greedy_nearest}
   - {name: random}
-  - {name: rollout_planner, deadline_mode: remaining, model: learning/models/tuned/guerrero_oliver_remaining.model.yaml}
-seeds: [1000000, 1000001, 1000002, 1000003, 1000004, 1000005, 1000006, 1000007,
-        1000008, 1000009, 1000010, 1000011, 1000012, 1000013, 1000014, 1000015]
+seeds: evaluation:0-15

@@ -1,10 +1,12 @@
 """The networks of the TorchRL backend, in plain torch (the ``learned`` policy plays a model of
 this backend without TorchRL installed).
 
-* the shared actor (:class:`SharedActor`), one network for every robot on its flat
-  observation: logits over the task-choice actions (task mode, masked by the env's decision
-  masks) or the mean of a diagonal Gaussian over the bids with a learned ``log_std`` (bid
-  mode, as SB3's PPO). Built through :data:`ACTORS`, one entry per ``--net`` kind;
+* the shared actor, one network for every robot on its flat observation: logits over the
+  task-choice actions (task mode, masked by the env's decision masks) or the mean of a
+  diagonal Gaussian over the bids with a learned ``log_std`` (bid mode, as SB3's PPO); an MLP
+  (:class:`SharedActor`, ``--net mlp``) or the slot-equivariant network of
+  :mod:`learning.nets` (:class:`SetActor`, ``--net set``). Built through :data:`ACTORS`, one
+  entry per ``--net`` kind;
 * :class:`ActorPolicy`, the same actor behind the SB3-like interface the ``learned`` policy
   calls (``predict``, ``set_training_mode``), built from a model file's ``mrta.json``;
 * the critics: :class:`SetCritic` (MAPPO's centralised critic on ``env.state()``, a set
@@ -26,6 +28,7 @@ from mrta_env.observe import STATE_ROBOT, STATE_TASK
 __all__ = [
     "ACTORS",
     "SharedActor",
+    "SetActor",
     "ActorPolicy",
     "SetCritic",
     "ObsCritic",
@@ -51,7 +54,28 @@ def mlp(sizes: Sequence[int], activation: type[nn.Module]) -> nn.Sequential:
     return nn.Sequential(*layers)
 
 
-class SharedActor(nn.Module):
+class _ActorHead(nn.Module):
+    """The distribution of a shared actor, from its ``forward`` (logits, or the Gaussian's
+    mean with the parameter ``log_std``)."""
+
+    continuous: bool
+
+    def distribution(
+        self, x: torch.Tensor, mask: torch.Tensor | None = None
+    ) -> torch.distributions.Distribution:
+        """The action distribution on the rows ``x`` (``mask``: the allowed actions)."""
+        out = self(x)
+        # no argument checks (a debugging aid that costs a share of every rollout step, as
+        # learning.run_files_sb3.no_distribution_checks says); a non-finite output still fails
+        if self.continuous:
+            scale = self.log_std.exp().expand_as(out)
+            return torch.distributions.Normal(out, scale, validate_args=False)
+        if mask is not None:
+            out = torch.where(mask, out, torch.full_like(out, MASKED_LOGIT))
+        return torch.distributions.Categorical(logits=out, validate_args=False)
+
+
+class SharedActor(_ActorHead):
     """The actor every robot shares: ``forward(x)`` -> logits ``(B, A)`` (``continuous``
     False) or the Gaussian's mean ``(B, A)`` (``log_std`` a parameter of size A)."""
 
@@ -71,38 +95,56 @@ class SharedActor(nn.Module):
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.head(self.act(self.body(x)) if len(self.body) else x)
 
-    def distribution(
-        self, x: torch.Tensor, mask: torch.Tensor | None = None
-    ) -> torch.distributions.Distribution:
-        """The action distribution on the rows ``x`` (``mask``: the allowed actions)."""
-        out = self(x)
-        # no argument checks (a debugging aid that costs a share of every rollout step, as
-        # learning.run_files_sb3.no_distribution_checks says); a non-finite output still fails
+
+class SetActor(_ActorHead):
+    """The slot-equivariant actor (:class:`learning.nets.SlotSetActor`) as the shared actor:
+    ``forward(x, layout=None)`` on rows of any leading shape, laid out as the training
+    scenario's (``layout``: another scenario's layout of the same mode, any K and nearby count,
+    as the ``learned`` policy passes it)."""
+
+    def __init__(self, mode: str, inputs: int, actions: int, continuous: bool, hidden: int,
+                 activation: str) -> None:  # fmt: skip
+        super().__init__()
+        from learning.nets import SlotSetActor, layout_of_size
+
+        self.layout = layout_of_size(mode, inputs, actions)
+        self.net = SlotSetActor(self.layout, hidden, activation)
+        self.continuous = bool(continuous)
         if self.continuous:
-            scale = self.log_std.exp().expand_as(out)
-            return torch.distributions.Normal(out, scale, validate_args=False)
-        if mask is not None:
-            out = torch.where(mask, out, torch.full_like(out, MASKED_LOGIT))
-        return torch.distributions.Categorical(logits=out, validate_args=False)
+            self.log_std = nn.Parameter(torch.zeros(actions))
+
+    def forward(self, x: torch.Tensor, layout: Any = None) -> torch.Tensor:
+        lead = x.shape[:-1]
+        out = self.net(x.reshape(-1, x.shape[-1]), layout or self.layout)
+        return out.reshape(*lead, out.shape[-1])
 
 
-def _mlp_actor(inputs: int, actions: int, continuous: bool, hidden: Sequence[int],
+def _mlp_actor(mode: str, inputs: int, actions: int, continuous: bool, net: dict[str, Any],
                activation: type[nn.Module]) -> nn.Module:  # fmt: skip
-    return SharedActor(inputs, actions, list(hidden), activation, continuous)
+    return SharedActor(inputs, actions, list(net.get("pi", [64, 64])), activation, continuous)
 
 
-#: ``--net`` kind -> ``build(inputs, actions, continuous, hidden, activation)``, the actor a
-#: model file's ``net`` (``kind``, ``pi`` layers, activation) describes; a new network is one
-#: entry here
-ACTORS: dict[str, Callable[..., nn.Module]] = {"mlp": _mlp_actor}
-
-
-def make_actor(kind: str, inputs: int, actions: int, continuous: bool, hidden: Sequence[int],
+def _set_actor(mode: str, inputs: int, actions: int, continuous: bool, net: dict[str, Any],
                activation: type[nn.Module]) -> nn.Module:  # fmt: skip
-    """The actor of ``kind`` (:data:`ACTORS`)."""
+    from learning.nets import DEFAULT_HIDDEN
+
+    name = net.get("activation", "tanh")
+    return SetActor(mode, inputs, actions, continuous, int(net.get("hidden") or DEFAULT_HIDDEN),
+                    name)  # fmt: skip
+
+
+#: ``--net`` kind -> ``build(mode, inputs, actions, continuous, net, activation)``, the actor a
+#: model file's ``net`` describes (``kind`` with its fields: ``pi`` layers for ``mlp``,
+#: ``hidden`` for ``set``); a new network is one entry here
+ACTORS: dict[str, Callable[..., nn.Module]] = {"mlp": _mlp_actor, "set": _set_actor}
+
+
+def make_actor(kind: str, mode: str, inputs: int, actions: int, continuous: bool,
+               net: dict[str, Any], activation: type[nn.Module]) -> nn.Module:  # fmt: skip
+    """The actor of ``kind`` (:data:`ACTORS`) for ``mode``'s rows of ``inputs`` values."""
     if kind not in ACTORS:
         raise ValueError(f"net={kind!r}; allowed: {', '.join(ACTORS)}")
-    return ACTORS[kind](inputs, actions, continuous, hidden, activation)
+    return ACTORS[kind](mode, inputs, actions, continuous, net, activation)
 
 
 class ActorPolicy(nn.Module):
@@ -113,13 +155,14 @@ class ActorPolicy(nn.Module):
 
     def __init__(self, observation_space: Any, action_space: Any, lr_schedule: Any = None,
                  net_arch: dict[str, list[int]] | None = None,
-                 activation_fn: type[nn.Module] = nn.Tanh, kind: str = "mlp") -> None:  # fmt: skip
+                 activation_fn: type[nn.Module] = nn.Tanh, kind: str = "mlp",
+                 mode: str = "task", net: dict[str, Any] | None = None) -> None:  # fmt: skip
         super().__init__()
         continuous = not hasattr(action_space, "n")
         actions = int(action_space.shape[0]) if continuous else int(action_space.n)
-        hidden = list((net_arch or {}).get("pi", [64, 64]))
-        self.actor = make_actor(kind, int(observation_space.shape[0]), actions, continuous,
-                                hidden, activation_fn)  # fmt: skip
+        spec = {"pi": list((net_arch or {}).get("pi", [64, 64])), **(net or {})}
+        self.actor = make_actor(kind, mode, int(observation_space.shape[0]), actions,
+                                continuous, spec, activation_fn)  # fmt: skip
         self.continuous = continuous
 
     def set_training_mode(self, mode: bool) -> None:

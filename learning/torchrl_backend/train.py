@@ -151,8 +151,9 @@ class Learner:
 
         self.algo, self.mode, self.hp = algo, mode, hp
         activation = getattr(torch.nn, ACTIVATIONS[net["activation"]])
-        self.player = ActorPolicy(obs_space, act_space, net_arch={"pi": net["pi"]},
-                                  activation_fn=activation, kind=net["kind"])  # fmt: skip
+        self.player = ActorPolicy(obs_space, act_space, net_arch={"pi": net.get("pi", [])},
+                                  activation_fn=activation, kind=net["kind"], mode=mode,
+                                  net=net)  # fmt: skip
         self.actor = self.player.actor
         self.continuous = self.player.continuous
         if algo == "mappo":
@@ -182,11 +183,12 @@ class Learner:
         hp = self.hp
         with torch.no_grad():
             v, v_next = self.values(b)
+            scale = float(hp.get("reward_scale", 1.0))  # the learner's rewards, scaled
             if self.algo == "mappo":  # one team reward (every robot's is the team's)
-                reward, term, done = b.reward.mean(-1), b.terminated, b.done
+                reward, term, done = b.reward.mean(-1) * scale, b.terminated, b.done
             else:
                 n = b.reward.shape[-1]
-                reward = b.reward
+                reward = b.reward * scale
                 term = b.terminated.unsqueeze(-1).expand(-1, -1, n)
                 done = b.done.unsqueeze(-1).expand(-1, -1, n)
             adv, ret = gae(reward, v, v_next, term, done, float(hp["gamma"]),
@@ -239,10 +241,11 @@ class Learner:
                         - float(hp["ent_coef"]) * entropy)  # fmt: skip
                 self.optimizer.zero_grad()
                 loss.backward()
-                torch.nn.utils.clip_grad_norm_(
-                    list(self.actor.parameters()) + list(self.critic.parameters()),
-                    float(hp["max_grad_norm"]),
-                )
+                # actor and critic share no weight: each gradient clipped on its own, so the
+                # critic's error cannot shrink the policy's step (learning.train.HyperParams,
+                # reward_scale)
+                for part in (self.actor, self.critic):
+                    torch.nn.utils.clip_grad_norm_(part.parameters(), float(hp["max_grad_norm"]))
                 self.optimizer.step()
                 with torch.no_grad():
                     kl = float(((ratio - 1) - log_ratio).mean())
@@ -264,10 +267,23 @@ class Learner:
 # --------------------------------------------------------------------------- the run's files
 
 
+def _net_spec(net: str, mode: str, shape: dict[str, Any]) -> dict[str, Any]:
+    """The actor's ``net`` as the model file records it: the MLP's layers, or the set
+    network's width and the feature counts it reads (:class:`learning.run_files.SetNet`)."""
+    if net == "set":
+        from learning.nets import DEFAULT_HIDDEN, layout_of_size
+
+        layout = layout_of_size(mode, shape["observation_size"], shape["actions"])
+        return {"kind": "set", "hidden": DEFAULT_HIDDEN, "activation": "tanh",
+                "inputs": list(layout.features)}  # fmt: skip
+    return {"kind": net, "pi": list(ACTOR_LAYERS), "activation": "tanh"}
+
+
 def _meta(plan: Any, shape: dict[str, Any], net: dict[str, Any]) -> dict[str, Any]:
     vf = [CRITIC_WIDTH] if plan.algo == "mappo" else [CRITIC_WIDTH] * 2
+    net = net if net["kind"] == "set" else {**net, "vf": vf}  # the set network has no vf
     return {"format": MODEL_FORMAT, "backend": BACKEND, "shape": shape, "algo": plan.algo,
-            "net": {**net, "vf": vf}, "auction": plan.auction,
+            "net": net, "auction": plan.auction,
             "scenario": plan.settings["scenario"], "overrides": plan.overrides}  # fmt: skip
 
 
@@ -471,7 +487,7 @@ def train(
     obs_space = probe.observation_space(probe.possible_agents[0])
     act_space = probe.action_space(probe.possible_agents[0])
     probe.close()
-    net_spec = {"kind": net, "pi": list(ACTOR_LAYERS), "activation": "tanh"}
+    net_spec = _net_spec(net, mode, shape)
     learner = Learner(algo, mode, shape, net_spec, hp, obs_space, act_space)
     meta = _meta(plan, shape, net_spec)
     steps, episodes = 0, []

@@ -34,7 +34,7 @@ def train(
         typer.Option(
             help="The network: mlp (the flat MLP) or set (slot-equivariant: one shared "
             "per-slot encoder with pooling over slots and robots; plays any K and team size; "
-            "sb3 backend)."
+            "both backends)."
         ),
     ] = "mlp",
     timesteps: Annotated[int, typer.Option(help="Agent steps in total.", min=1)] = 100_000,
