@@ -13,8 +13,8 @@ heldout_seeds:
 scenario: deadline
 set: {}
 cells:
-  robots.0.count=10,tasks.deadline=1500:
+  robots.0.count=20,tasks.deadline=1500:
     best: threshold_priority-main
     heldout:
-      threshold_priority-main: 120.5
-      guerrero_oliver-bins: 114.875
+      threshold_priority-main: 151.25
+      guerrero_oliver-bins: 120.875
