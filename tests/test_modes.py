@@ -11,6 +11,7 @@ import pytest
 
 import baselines
 import mrta_env
+from mrta_env.observe import obs_dim
 from learning.modes import (
     LearnedMode,
     base_rows,
@@ -92,7 +93,7 @@ def test_a_mode_registered_from_a_test_file_trains_and_plays(toy_mode, tiny, tmp
     meta = read_model_meta(res.model_path)
     assert meta["algo"] == "ppo"  # the toy mode's default
     assert meta["shape"] == {"mode": "toy_no_mask", "K": 3, "robots": 3,
-                             "observation_size": 15 + 3 + 30, "actions": 5}  # fmt: skip
+                             "observation_size": obs_dim(3, 0), "actions": 5}  # fmt: skip
     env = mrta_env.parallel_env(tiny)
     env.reset(seed=5)
     pol = baselines.make("learned", path=str(res.model_path))
