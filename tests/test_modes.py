@@ -11,7 +11,6 @@ import pytest
 
 import baselines
 import mrta_env
-from mrta_env.observe import obs_dim
 from learning.modes import (
     LearnedMode,
     base_rows,
@@ -24,6 +23,7 @@ from learning.run_files import read_model_meta
 from learning.task_env import TaskChoiceEnv, decision_masks
 from learning.train import train
 from mrta_env.actions import KEEP, n_actions
+from mrta_env.observe import obs_dim
 
 
 class NoMaskEnv(TaskChoiceEnv):
