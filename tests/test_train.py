@@ -321,15 +321,17 @@ def test_training_curve_and_checkpoint_evaluation(trained, tiny, tmp_path, entry
     assert bad.exit_code == 2 and "nope" in bad.output
 
 
-def test_the_shipped_general_model_plays_other_team_sizes_and_deadlines():
+@pytest.mark.parametrize("mode", ["task", "utility"])
+def test_the_shipped_general_models_play_other_team_sizes_and_deadlines(mode):
     from pathlib import Path
 
     from baselines.rollout import run_episode
     from learning.learned import LearnedPolicy
 
-    path = Path(__file__).parent.parent / "learning" / "models" / "general_task.zip"
+    name = f"general_{mode}"
+    path = Path(__file__).parent.parent / "learning" / "models" / f"{name}.zip"
     meta = read_model_meta(path)
-    assert meta["scenario"] == "deadline" and meta["shape"]["mode"] == "task"
+    assert meta["scenario"] == "deadline" and meta["shape"]["mode"] == mode
     assert meta["net"]["kind"] == "set"
     for over in ({"tasks.deadline": 600, "robots.0.count": 5},
                  {"tasks.deadline": 1500, "robots.0.count": 20}):  # fmt: skip
@@ -338,7 +340,7 @@ def test_the_shipped_general_model_plays_other_team_sizes_and_deadlines():
         assert m["tasks_finished"] >= 1  # it plays and delivers; its figures: docs/learning.md
     # the files that document it sit beside it
     for suffix in (".config.yaml", ".eval.md", ".curve.png"):
-        assert (path.parent / f"general_task{suffix}").is_file(), suffix
+        assert (path.parent / f"{name}{suffix}").is_file(), suffix
 
 
 def test_returns_do_not_count_the_time_between_a_stop_and_its_resume(tmp_path):

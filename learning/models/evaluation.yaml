@@ -1,7 +1,8 @@
 name: learning_general
 description: >
-  The general learned policy (learning/models/general_task.zip: task mode, the set network,
-  trained across DL 600-1500 and 5-20 robots) against the baselines of every cell of the
+  The general learned models (learning/models/general_task.zip, task mode, and
+  general_utility.zip, the learned work capacity; the set network, trained across DL 600-1500
+  and 5-20 robots) against the baselines of every cell of the
   deadline x team-size grid: the seeds' auctions and the CFSTP solvers tuned per cell
   (learning/models/tuned/cells/, the tuning campaign: tuning:0-3, checked on selection:0-7),
   the CFSTP solvers CCF and CTS at their defaults, greedy_nearest and random; the 16
@@ -13,10 +14,11 @@ scenario: deadline
 grid:
   tasks.deadline: [600, 900, 1200, 1500]
   robots.0.count: [5, 10, 20]
-reference: 2
+reference: 3
 policies:
   - {name: learned, path: learning/models/general_task.zip, deterministic: false}
   - {name: learned, path: learning/models/general_task.zip}
+  - {name: learned, path: learning/models/general_utility.zip}
   - {name: guerrero_oliver, per_cell: learning/models/tuned/cells/guerrero_oliver-bins}
   - {name: threshold_priority, per_cell: learning/models/tuned/cells/threshold_priority-main}
   - {name: ccf, per_cell: learning/models/tuned/cells/ccf-eq2}
