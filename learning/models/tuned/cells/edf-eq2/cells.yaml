@@ -27,6 +27,26 @@ cells:
     robots.0.count: 10
   folder: robots.0.count=10,tasks.deadline=900
 - values:
+    tasks.deadline: 1200
+    robots.0.count: 20
+  folder: robots.0.count=20,tasks.deadline=1200
+- values:
+    tasks.deadline: 900
+    robots.0.count: 20
+  folder: robots.0.count=20,tasks.deadline=900
+- values:
+    tasks.deadline: 1200
+    robots.0.count: 5
+  folder: robots.0.count=5,tasks.deadline=1200
+- values:
+    tasks.deadline: 1500
+    robots.0.count: 5
+  folder: robots.0.count=5,tasks.deadline=1500
+- values:
+    tasks.deadline: 600
+    robots.0.count: 5
+  folder: robots.0.count=5,tasks.deadline=600
+- values:
     tasks.deadline: 900
     robots.0.count: 5
   folder: robots.0.count=5,tasks.deadline=900
