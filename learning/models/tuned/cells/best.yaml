@@ -34,10 +34,13 @@ cells:
       edf-eq2: 8.75
       response_threshold-main: 2.75
   robots.0.count=20,tasks.deadline=600:
-    best: threshold_priority-main
+    best: ccf-eq2
     heldout:
+      ccf-eq2: 78.0
+      cts-eq2: 71.125
       threshold_priority-main: 70.875
       guerrero_oliver-bins: 53.125
+      edf-eq2: 41.75
       cfla-eq2: 38.875
       response_threshold-main: 34.25
   robots.0.count=5,tasks.deadline=900:
@@ -124,5 +127,9 @@ cells:
     best: threshold_priority-main
     heldout:
       threshold_priority-main: 151.25
+      ccf-eq2: 150.375
+      cts-eq2: 129.5
       guerrero_oliver-bins: 120.875
       response_threshold-main: 116.0
+      cfla-eq2: 82.0
+      edf-eq2: 81.625

@@ -31,6 +31,14 @@ cells:
     robots.0.count: 20
   folder: robots.0.count=20,tasks.deadline=1200
 - values:
+    tasks.deadline: 1500
+    robots.0.count: 20
+  folder: robots.0.count=20,tasks.deadline=1500
+- values:
+    tasks.deadline: 600
+    robots.0.count: 20
+  folder: robots.0.count=20,tasks.deadline=600
+- values:
     tasks.deadline: 900
     robots.0.count: 20
   folder: robots.0.count=20,tasks.deadline=900
