@@ -303,39 +303,34 @@ def _max_consensus(prices, bidders, full, partial, indptr, nbr, new_p, new_b):  
     top = np.empty(t, dtype=prices.dtype)
     who = np.empty(t, dtype=bidders.dtype)
     if full.size:
-        for j in range(t):
-            top[j] = prices[0, j]
-            who[j] = bidders[0, j]
+        top[:] = prices[0]
+        who[:] = bidders[0]
         for k in range(1, n):
-            for j in range(t):
-                p = prices[k, j]
-                if p > top[j]:
-                    top[j] = p
-                    who[j] = bidders[k, j]
-                elif p == top[j] and bidders[k, j] > who[j]:
-                    who[j] = bidders[k, j]
+            _fold(prices, bidders, k, top, who)
         for r in full:
-            for j in range(t):
-                new_p[r, j] = top[j]
-                new_b[r, j] = who[j]
+            new_p[r] = top
+            new_b[r] = who
     for r in range(partial.size):
         first = nbr[indptr[r]]
-        for j in range(t):
-            top[j] = prices[first, j]
-            who[j] = bidders[first, j]
+        top[:] = prices[first]
+        who[:] = bidders[first]
         for e in range(indptr[r] + 1, indptr[r + 1]):
-            k = nbr[e]
-            for j in range(t):
-                p = prices[k, j]
-                if p > top[j]:
-                    top[j] = p
-                    who[j] = bidders[k, j]
-                elif p == top[j] and bidders[k, j] > who[j]:
-                    who[j] = bidders[k, j]
-        row = partial[r]
-        for j in range(t):
-            new_p[row, j] = top[j]
-            new_b[row, j] = who[j]
+            _fold(prices, bidders, nbr[e], top, who)
+        new_p[partial[r]] = top
+        new_b[partial[r]] = who
+
+
+@njit(cache=True)
+def _fold(prices, bidders, k, top, who):  # pragma: no cover
+    """Merge copy ``k`` into the running maxima ``top`` (price) and ``who`` (its bidder; a price
+    tie goes to the larger bidder index)."""
+    for j in range(top.size):
+        p = prices[k, j]
+        if p > top[j]:
+            top[j] = p
+            who[j] = bidders[k, j]
+        elif p == top[j] and bidders[k, j] > who[j]:
+            who[j] = bidders[k, j]
 
 
 def distributed_auction(

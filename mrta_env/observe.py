@@ -318,11 +318,7 @@ def observe(
     s_team = S_TEAM + S_TEAM_PER_K * K
     s_free = S_FREE + S_FREE_PER_K * K
     team = min(n / TEAM_SCALE, 1.0)
-    free = 0
-    for i in range(n):
-        if RI[i, RobotInt.TASK] < 0:
-            free += 1
-    free_share = min(free / TEAM_SCALE, 1.0)
+    free_share = min((n - coalition.sum()) / TEAM_SCALE, 1.0)  # robots on no slot
     for i in range(n):
         o = obs[i]
         x, y = RF[i, RobotFloat.X], RF[i, RobotFloat.Y]

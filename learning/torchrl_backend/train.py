@@ -180,10 +180,12 @@ class Learner:
         """Per-robot advantages ``(E, T, n)``, the critic's targets and its old values."""
         import torch
 
+        from learning.train import reward_scale
+
         hp = self.hp
         with torch.no_grad():
             v, v_next = self.values(b)
-            scale = float(hp.get("reward_scale", 1.0))  # the learner's rewards, scaled
+            scale = reward_scale(hp)  # the learner's rewards, scaled
             if self.algo == "mappo":  # one team reward (every robot's is the team's)
                 reward, term, done = b.reward.mean(-1) * scale, b.terminated, b.done
             else:
