@@ -295,8 +295,9 @@ def test_the_set_actor_trains_and_plays_any_slot_count_and_team_size(tiny, tmp_p
     assert "vf" not in meta["net"] and len(meta["net"]["inputs"]) == 3
     K = mrta_env.parallel_env(tiny).unwrapped.K
     for overrides in ({}, {"tasks.count": K + 2}, {"robots.0.count": 5}):
-        m = _plays(res.model_path, tiny, overrides)
-        assert m["tasks_finished"] >= 0  # played to the end, no shape refused
+        # strict actions: any action the masks do not allow raises; so does a refused shape
+        m = _plays(res.model_path, tiny, {**overrides, "env.strict_actions": True})
+        assert m["ticks"] > 0
 
 
 def test_the_set_actor_permutes_with_the_slots():
